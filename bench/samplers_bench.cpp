@@ -148,7 +148,8 @@ void SamplersSqaThreads(benchmark::State& state) {
   state.counters["reads_per_s"] = benchmark::Counter(reads, benchmark::Counter::kIsRate);
 }
 
-// Share of 20-AGV periods where the lowest sample is the exact optimum, and time per period.
+// Share of 20-AGV periods where the plan (lowest sample, or components' bests joined) is the
+// exact optimum, and time per period. `agvroute bench quality` is the fuller measurement.
 void SamplersQuality(benchmark::State& state, const std::string& solver, int reads, int sweeps, double sweeps_per_us) {
   const auto& list = plant_problems();
   SolverOptions options;
@@ -161,7 +162,7 @@ void SamplersQuality(benchmark::State& state, const std::string& solver, int rea
       const auto started = std::chrono::steady_clock::now();
       const AnnealerRun run = run_annealer(solver, list[k].problem, options, derive_seed(1, k));
       seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      hits += is_at_energy(run.samples.energies[run.samples.lowest()], list[k].e_min);
+      hits += is_at_energy(run.plan_energy, list[k].e_min);  // the plan the controller would execute
       ++periods;
     }
   }

@@ -5,11 +5,11 @@ plants/warehouse-two-way.json -- a warehouse whose aisles are single-lane two-wa
   The main road along the top is two one-way lanes (y = 0 eastbound, y = -1 westbound,
   x = 0..21, joined at both ends and by one-way cross-overs every 3 m). Eight aisles, 3 m
   apart, run down from the eastbound lane (x = 0, 3, ..., 21; y = 1..6), every one a single
-  two-way lane. The aisles at x = 0, 6, 12, 18 reach a back road at the bottom, itself a
-  single two-way lane (y = 7, x = 0..18); the other four aisles are dead ends. Every aisle
-  has two stations *inside* it (y = 2 and y = 5), so an AGV serving a station blocks the
-  aisle: 16 stations, 111 nodes, 67 two-way road segments. (With a single-lane main road
-  too, 20 AGVs jam the main road itself, whatever the controller: every AGV needs it.)
+  two-way lane. The aisles at x = 0, 6, 12, 18 reach a back road at y = 7, a one-way loop
+  (eastbound along y = 7, back west along y = 8); the other four aisles are dead ends. Every
+  aisle has two stations *inside* it (y = 2 and y = 5), so an AGV serving a station blocks
+  the aisle: 16 stations, 136 nodes, 52 two-way road segments (one lane each). (A first version whose back
+  road was a single two-way lane too jammed every controller, PIBT included.)
 
 plants/mixed.json -- one-way main roads with two-way spurs.
   A one-way counter-clockwise ring around a 12 x 6 m rectangle plus a one-way east->west

@@ -1,5 +1,5 @@
-// `agvroute bench deadlock`: the issue-6 benchmark. On the two-way-aisle warehouse and on the
-// default one-way plant it runs each solver with the deadlock-aware objective and with the
+// `agvroute bench deadlock`: the issue-6 benchmark. On the two-way-aisle warehouse, the mixed
+// plant and the default one-way plant it runs each solver with the deadlock-aware objective and with the
 // paper's plain one (and pibt), same plant, tasks and seed, and prints one table row each.
 #include <filesystem>
 #include <memory>
@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "control/pibt.hpp"
 #include "control/simulator.hpp"
+#include "util/progress.hpp"
 
 namespace agvroute::cli {
 
@@ -31,9 +32,10 @@ void run_deadlock_bench(const BenchFlags& flags) {
   }
   const std::vector<std::pair<std::string, Plant>> plants = {
       {"warehouse-two-way", Plant::load(std::filesystem::path(flags.plants_dir) / "warehouse-two-way.json")},
+      {"mixed", Plant::load(std::filesystem::path(flags.plants_dir) / "mixed.json")},
       {"default", Plant::default_plant()}};
-  fmt::print("{} AGVs, {} periods of {} steps, seed {}\n\n", flags.config.agvs, flags.config.iterations,
-             flags.config.candidates.horizon, flags.config.seed);
+  fmt::print("{} AGVs, {} periods of {} steps, seed {}, annealers {} reads per period\n\n", flags.config.agvs,
+             flags.config.iterations, flags.config.candidates.horizon, flags.config.seed, flags.solver_options.reads);
   fmt::print("| plant | solver | objective | completed tasks | working rate | max stall | deadlocks (det./res.) | "
              "collisions | fallbacks | solve p50 ms |\n");
   fmt::print("|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
@@ -44,7 +46,13 @@ void run_deadlock_bench(const BenchFlags& flags) {
         SimulationConfig config = flags.config;
         config.candidates.objective = objective;
         auto solver = make_controller(solver_name, flags.solver_options);
-        const SimulationResult result = simulate(plant, *solver, config);
+        SimulationResult result;
+        {
+          ProgressBar bar(plant_name + " " + solver_name, config.iterations);
+          result = simulate(plant, *solver, config, [&](int done, int, int completed) {
+            bar.update(done, fmt::format("periods, {} tasks", completed));
+          });
+        }
         const nlohmann::json summary = summary_json(result);
         fmt::print("| {} | {} | {} | {} | {:.1f} % | {} | {}/{} | {} | {} | {:.2f} |\n", plant_name, solver_name,
                    summary["objective"].get<std::string>(), result.completed_tasks, 100 * result.working_rate,
@@ -60,12 +68,15 @@ void add_bench_command(CLI::App& app) {
   auto flags = std::make_shared<BenchFlags>();
   CLI::App* cmd = bench->add_subcommand(
       "deadlock", "deadlock-aware vs the paper's objective, and pibt, on the two-way warehouse and the default plant");
-  cmd->add_option("--plants-dir", flags->plants_dir, "folder holding warehouse-two-way.json")->capture_default_str();
+  cmd->add_option("--plants-dir", flags->plants_dir, "folder holding warehouse-two-way.json and mixed.json")->capture_default_str();
   cmd->add_option("--agvs", flags->config.agvs, "number of AGVs")->capture_default_str();
   cmd->add_option("--iterations", flags->config.iterations, "number of periods")->capture_default_str();
   cmd->add_option("--seed", flags->config.seed, "seed for start nodes and tasks")->capture_default_str();
   cmd->add_option("--solvers", flags->solvers, "solvers to run (default: exact, greedy, sa-onehot if registered, pibt)")
       ->delimiter(',');
+  // 20 reads reach the exact optimum in every default-plant period (docs/samplers.md); the
+  // paper's 1000 would make this benchmark take an hour.
+  flags->solver_options.reads = 20;
   add_solver_options(*cmd, flags->solver_options);
   cmd->callback([flags] { run_deadlock_bench(*flags); });
 }

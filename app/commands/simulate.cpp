@@ -79,19 +79,19 @@ void add_simulate_command(CLI::App& app) {
   const std::map<std::string, Objective> objectives{{"paper", Objective::paper},
                                                     {"deadlock-aware", Objective::deadlock_aware}};
   cmd->add_option("--objective", flags->config.candidates.objective,
-                  "paper (default: the paper's plain d* objective and candidates) or "
-                  "deadlock-aware (evasion routes, sidings, aging, priorities; docs/deadlocks.md)")
+                  "deadlock-aware (default: traffic blocks on single-lane corridors, evasion routes, sidings; "
+                  "the paper's problem on one-way plants; docs/deadlocks.md) or paper (the paper's plain d* problem)")
       ->transform(CLI::CheckedTransformer(objectives, CLI::ignore_case).description(""))
       ->type_name("paper|deadlock-aware")
-      ->default_str("paper");
+      ->default_str("deadlock-aware");
   cmd->add_option("--evasion-routes", flags->config.candidates.evasion_routes,
                   "deadlock-aware: give blocked or stalled AGVs routes that step aside or back up")
       ->capture_default_str();
   cmd->add_option("--sidings", flags->config.candidates.sidings,
                   "deadlock-aware: siding routes and the rule for who yields in a head-on meeting")
       ->capture_default_str();
-  cmd->add_option("--corridor-entry", flags->config.candidates.corridor_entry,
-                  "deadlock-aware: no entering a single-lane corridor by the end another AGV is leaving by")
+  cmd->add_option("--traffic-blocks", flags->config.candidates.traffic_blocks,
+                  "deadlock-aware: one-direction and one-vehicle blocks on single-lane corridors")
       ->capture_default_str();
   cmd->add_option("--aging", flags->config.candidates.aging, "deadlock-aware: weight added per stalled period")
       ->capture_default_str()->check(CLI::NonNegativeNumber);

@@ -23,6 +23,13 @@ void add_solver_options(CLI::App& command, SolverOptions& o) {
       ->check(CLI::NonNegativeNumber);
   command.add_option("--anneal-schedule", o.anneal_schedule,
                      "annealers: schedule as JSON [[t_us, s], ...] (default: [[0,0],[20,1]] forward, the paper's reverse)");
+  command.add_option("--submission", o.submission,
+                     "annealers: whole (the whole problem, as the paper), components (one problem per conflict "
+                     "component) or components-relative (and costs relative to each AGV's cheapest route); "
+                     "default: components for sqa-reverse, whole for the others")
+      ->check(CLI::IsMember({"whole", "components", "components-relative"}));
+  command.add_flag("--postprocess", o.postprocess,
+                   "annealers: post-process every read with a one-hot descent (classical, not part of the emulation)");
   command.add_flag("!--no-reinitialize-state", o.reinitialize_state,
                    "reverse annealers: each read starts from the previous read's final state");
 }

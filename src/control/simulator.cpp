@@ -8,6 +8,7 @@
 
 #include "control/checker.hpp"
 #include "control/deadlock.hpp"
+#include "control/traffic_blocks.hpp"
 #include "control/pibt.hpp"
 #include "control/yielding.hpp"
 #include "solvers/greedy.hpp"
@@ -186,7 +187,7 @@ SimulationResult simulate(const Plant& plant, Solver& solver, const SimulationCo
   if (step_planner) pibt.emplace(plant, distances, n, derive_seed(config.seed, 0x9b));
   DeadlockTracker deadlocks(n);
   YieldRule yield_rule(n);
-  const CorridorMap corridors(plant);
+  TrafficBlocks blocks(plant);
   const bool aware = config.candidates.objective == Objective::deadlock_aware;
 
   result.positions.push_back(ids_now());
@@ -254,11 +255,10 @@ SimulationResult simulate(const Plant& plant, Solver& solver, const SimulationCo
         const int next = next_of[i];
         if (next >= 0 && standing[next] >= 0 && goals[standing[next]] < 0) plan_state[standing[next]].in_the_way = true;
       }
-      if (aware && config.candidates.sidings) yield_rule.apply(plant, distances, plan_state, period, horizon, &corridors);
-      if (aware && config.candidates.corridor_entry) {
-        auto closed = corridors.closed_arcs(plant, distances, plan_state);
-        for (int i = 0; i < n; ++i) plan_state[i].closed_arcs = std::move(closed[i]);
-      }
+      if (aware && config.candidates.traffic_blocks) blocks.apply(plant, distances, plan_state, horizon);
+      if (aware && config.candidates.sidings)
+        yield_rule.apply(plant, distances, plan_state, period, horizon,
+                         config.candidates.traffic_blocks ? &blocks : nullptr);
       const RoutingProblem problem = build_problem(plant, distances, plan_state, config.candidates);
       result.problem_sizes.push_back(problem.num_vars());
       if (!config.dump_problems.empty()) {

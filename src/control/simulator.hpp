@@ -8,9 +8,10 @@
 // the shared list; at its pick-up it loads, at its drop-off the task is complete (no dwell).
 //
 // Every period it also builds the wait-for graph and counts deadlocks (control/deadlock.hpp).
-// Under Objective::deadlock_aware (opt-in) it feeds each AGV's stall count, priority rank
-// and blocked flag into the problem (routing/candidates.hpp); Objective::paper builds the
-// paper's plain problem. A PibtSolver (control/pibt.hpp) is run step by step on the plant
+// Under Objective::deadlock_aware (the default) it runs the traffic blocks and the yield rule
+// and feeds each AGV's stall count, priority rank and blocked flag into the problem
+// (routing/candidates.hpp); Objective::paper builds the paper's plain problem.
+// A PibtSolver (control/pibt.hpp) is run step by step on the plant
 // instead of through a RoutingProblem.
 #include <cstdint>
 #include <filesystem>

@@ -5,78 +5,9 @@
 
 namespace agvroute {
 
-std::vector<int> preferred_path(const Plant& plant, const DistanceTable& distances, int node, int goal) {
-  std::vector<int> path{node};
-  if (goal < 0) return path;
-  for (int v = node; v != goal && static_cast<int>(path.size()) <= plant.num_nodes();) {
-    v = preferred_next(plant, distances, v, goal);
-    if (v < 0) break;
-    path.push_back(v);
-  }
-  return path;
-}
-
-CorridorMap::CorridorMap(const Plant& plant) : corridor_(plant.num_nodes(), -1) {
-  const int n = plant.num_nodes();
-  std::vector<bool> lane(n, true);
-  for (int v = 0; v < n; ++v) {
-    std::vector<int> neighbours;
-    for (int a : plant.out_arcs(v)) {
-      if (!plant.segment_is_two_way(plant.arc(a).segment)) lane[v] = false;
-      neighbours.push_back(plant.arc(a).to);
-    }
-    for (int a : plant.in_arcs(v)) {
-      if (!plant.segment_is_two_way(plant.arc(a).segment)) lane[v] = false;
-      neighbours.push_back(plant.arc(a).from);
-    }
-    std::sort(neighbours.begin(), neighbours.end());
-    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
-    if (neighbours.size() > 2) lane[v] = false;
-  }
-  int next_id = 0;
-  for (int start = 0; start < n; ++start) {
-    if (!lane[start] || corridor_[start] >= 0) continue;
-    std::vector<int> stack{start};
-    corridor_[start] = next_id;
-    while (!stack.empty()) {
-      const int v = stack.back();
-      stack.pop_back();
-      for (int a : plant.out_arcs(v)) {
-        const int w = plant.arc(a).to;
-        if (lane[w] && corridor_[w] < 0) {
-          corridor_[w] = next_id;
-          stack.push_back(w);
-        }
-      }
-    }
-    ++next_id;
-  }
-}
-
-std::vector<std::vector<int>> CorridorMap::closed_arcs(const Plant& plant, const DistanceTable& distances,
-                                                       const std::vector<AgvPlanState>& fleet) const {
-  const int n = static_cast<int>(fleet.size());
-  std::vector<std::pair<int, int>> closed;  // (arc, corridor)
-  for (const AgvPlanState& agv : fleet) {
-    const int corridor = corridor_[agv.node];
-    if (corridor < 0 || agv.goal < 0) continue;
-    const std::vector<int> path = preferred_path(plant, distances, agv.node, agv.goal);
-    for (std::size_t s = 0; s + 1 < path.size(); ++s)
-      if (corridor_[path[s + 1]] != corridor) {  // leaves by path[s] -> path[s+1]: close the way in
-        const int entry = plant.arc_between(path[s + 1], path[s]);
-        if (entry >= 0) closed.push_back({entry, corridor});
-        break;
-      }
-  }
-  std::vector<std::vector<int>> result(n);
-  for (int i = 0; i < n; ++i)
-    for (const auto& [arc, corridor] : closed)
-      if (corridor_[fleet[i].node] != corridor) result[i].push_back(arc);
-  return result;
-}
-
 void YieldRule::apply(const Plant& plant, const DistanceTable& distances, std::vector<AgvPlanState>& fleet, int period,
-                      int horizon, const CorridorMap* corridors) {
+                      int horizon, const TrafficBlocks* blocks) {
+  const CorridorMap* corridors = blocks ? &blocks->corridors() : nullptr;
   const int n = static_cast<int>(fleet.size());
   std::vector<int> standing(plant.num_nodes(), -1), next(n, -1);
   std::vector<std::vector<int>> path(n);
@@ -104,10 +35,16 @@ void YieldRule::apply(const Plant& plant, const DistanceTable& distances, std::v
     const auto siding = siding_path(plant, fleet[i].node, fleet[k].node, path[k], search);
     return siding.empty() ? search + 1 : static_cast<int>(siding.size()) - 1;
   };
+  // Whom each AGV waits for: the one on its preferred next node, else the holder of the block
+  // it is heading into.
+  auto waits_on = [&](int i) {
+    if (fleet[i].goal < 0 || next[i] < 0) return -1;
+    if (standing[next[i]] >= 0) return standing[next[i]];
+    return blocks ? blocks->holder_ahead(i) : -1;
+  };
   for (int i = 0; i < n; ++i) {
-    if (fleet[i].goal < 0 || next[i] < 0) continue;
-    const int k = standing[next[i]];
-    if (k < 0 || k < i || fleet[k].goal < 0 || next[k] != fleet[i].node) continue;  // each pair once
+    const int k = waits_on(i);
+    if (k < 0 || k < i || fleet[k].goal < 0 || waits_on(k) != i) continue;  // each pair once
     if (yield_to_[i] == k || yield_to_[k] == i) continue;
     const int si = siding_distance(i, k), sk = siding_distance(k, i);
     const int ci = corridors ? corridors->corridor_of(fleet[i].node) : -1;

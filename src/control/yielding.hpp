@@ -15,43 +15,26 @@
 #include <vector>
 
 #include "plant/plant.hpp"
+#include "control/traffic_blocks.hpp"
 #include "routing/candidates.hpp"
 
 namespace agvroute {
 
 class YieldRule {
  public:
-  explicit YieldRule(int agvs, int max_periods = 15) : yield_to_(agvs, -1), since_(agvs, 0), partner_goal_(agvs, -1),
+  explicit YieldRule(int agvs, int max_periods = 5) : yield_to_(agvs, -1), since_(agvs, 0), partner_goal_(agvs, -1),
                                                       max_periods_(max_periods) {}
   // `fleet` comes with node, goal and base rank set; this sets keep_clear, pusher_node and
   // yielding, and moves yielders to the bottom of the ranks.
-  // At a corridor's end the AGV outside yields to the one coming out (CorridorMap below).
+  // At a corridor's end the AGV outside yields to the one coming out. With `blocks` (already
+  // applied this period), an AGV also meets the one holding the block it heads into.
   void apply(const Plant& plant, const DistanceTable& distances, std::vector<AgvPlanState>& fleet, int period,
-             int horizon, const class CorridorMap* corridors = nullptr);
+             int horizon, const TrafficBlocks* blocks = nullptr);
   int yielding_to(int agv) const { return yield_to_[agv]; }
 
  private:
   std::vector<int> yield_to_, since_, partner_goal_;
   int max_periods_;
 };
-
-// Single-lane corridors: maximal connected sets of nodes that have at most two neighbours,
-// all over two-way roads (aisles, spurs). An AGV may not enter a corridor by the end that
-// another AGV inside is heading out of; otherwise two AGVs meet head-on with no way past,
-// and a dead-end aisle fills up with AGVs that all need the others to leave first.
-class CorridorMap {
- public:
-  explicit CorridorMap(const Plant& plant);
-  int corridor_of(int node) const { return corridor_[node]; }  // -1 outside corridors
-  // For each AGV, the entry arcs closed to it this period.
-  std::vector<std::vector<int>> closed_arcs(const Plant& plant, const DistanceTable& distances,
-                                            const std::vector<AgvPlanState>& fleet) const;
-
- private:
-  std::vector<int> corridor_;
-};
-
-// The path an AGV at `node` heading for `goal` takes by preferred_next, `node` included.
-std::vector<int> preferred_path(const Plant& plant, const DistanceTable& distances, int node, int goal);
 
 }  // namespace agvroute

@@ -141,6 +141,7 @@ CsvRow run_on_problem(const SampledProblem& sampled, const std::string& solver, 
   SolverOptions options;
   options.reads = reads;
   options.threads = 1;  // the experiment parallelises over jobs
+  options.submission = "whole";  // as the paper put each period to the QPU
   const AnnealerRun run = run_annealer(solver, problem, options, seed);
   const SampleMetrics m =
       compute_metrics(run.samples, optimum.energy, run.initial_state ? &*run.initial_state : nullptr);

@@ -84,6 +84,7 @@ void run_table(const TableConfig& config, const RunContext& context) {
     options.reads = config.reads;
     options.threads = 1;
     options.time_limit_s = config.exact_time_limit_s;
+    options.submission = "whole";  // the paper's arms: the whole period's QUBO per anneal
     auto solver = make_solver(job.solver, options);
     SimulationConfig sim;
     sim.agvs = config.agvs;
@@ -215,6 +216,7 @@ void run_calibrate(const CalibrateConfig& config, const RunContext& context) {
     options.reads = config.reads;
     options.threads = 1;
     options.reversal_distance = r;
+    options.submission = "whole";
     const AnnealerRun run = run_annealer("sqa-reverse", chosen[p].problem, options,
                                          stream_seed(context.seed, "calibrate-run", p));
     const SampleMetrics m = compute_metrics(run.samples, optima[p].energy, &*run.initial_state);

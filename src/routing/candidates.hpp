@@ -13,21 +13,23 @@
 // {u, v}; an AGV waiting at v (also after its route has ended) claims node v.
 //
 // Objective::paper is exactly the paper's problem (Haba et al. 2022, eq. 3): cost = d*.
-// Objective::deadlock_aware (opt-in, docs/deadlocks.md) adds what the paper lacks on
-// two-way roads, all inside the problem so that every solver sees it:
-//   - evasion routes: an AGV that is blocked (its preferred next node is occupied) or has
-//     stalled also gets routes that leave by its other arcs and keep going away for up to H
-//     arcs (stepping aside, backing out of an aisle), with their honest, higher d*;
-//   - weights: cost = w_i * d*, w_i = 1 + aging * min(stall_i, aging_cap) + priority * rank_i,
-//     rank_i in [0, 1) the AGV's place in a PIBT-like priority order (longest on its current
-//     goal first). Backing up is zero-sum in plain d* (one AGV's loss is the other's gain),
-//     so without distinct weights all-stay ties with every way out of a head-on meeting; the
-//     weights make the higher-priority AGV's progress worth more, and aging lets whoever has
-//     waited longest win. Weights are > 0, so costs stay >= 0 (routing/qubo.hpp);
+// Objective::deadlock_aware (the default, docs/deadlocks.md) adds what the paper lacks on
+// two-way roads, all inside the problem so that every solver sees it. On a plant without
+// two-way roads it builds the paper's problem (idle AGVs aside: they pay to wander):
+//   - traffic blocks (AgvPlanState::closed_arcs, no_return_arcs, no_stop; set by
+//     control/traffic_blocks.hpp): single-lane corridors are one-direction or one-vehicle
+//     blocks. Routes never take a closed arc, and d* is measured with the closed arcs
+//     priced in, so an AGV whose way back is closed goes on and round;
+//   - evasion routes: an AGV within H arcs of a two-way road that is blocked (its preferred
+//     next node is occupied) or has stalled also gets routes that leave by its other arcs
+//     and keep going away for up to H arcs, with their honest, higher d*;
 //   - sidings and yielding (AgvPlanState::keep_clear): an AGV another one wants to pass
-//     gets a route to the nearest node off the other's path; the one chosen to yield (the
-//     simulator's rule: whoever has the nearer siding, control/yielding.hpp) also has its
-//     goal routes cut where they would run onto the other's path.
+//     gets a route to the nearest node off the other's path; the one chosen to yield in a
+//     head-on meeting (whoever has the nearer siding, control/yielding.hpp) also has its
+//     goal routes cut where they would run onto the other's path, and weight yield_weight;
+//   - optional weights (off by default: they measured no better with the blocks):
+//     cost = w_i * d*, w_i = 1 + aging * min(stall_i, aging_cap) + priority * rank_i.
+//     Weights are > 0, so costs stay >= 0 (routing/qubo.hpp).
 #include <vector>
 
 #include "plant/plant.hpp"
@@ -51,9 +53,14 @@ struct AgvPlanState {
   std::vector<int> keep_clear;
   int pusher_node = -1;
   bool yielding = false;
-  // Arcs this AGV must not take this period (entries into a single-lane corridor that
-  // another AGV is leaving by that end): every route is cut before the first of them.
+  // Set by the traffic blocks (control/traffic_blocks.hpp). Routes never take closed or
+  // no-return arcs (they are cut before them) and never end on a no_stop node (a block's
+  // exit). In d*, a closed arc (shut for now, it opens when its block turns) costs
+  // `closed_arc_cost` extra, the expected wait; a no-return arc (back against the flow of
+  // the corridor the AGV is in) costs more than any way round, so going on is progress.
   std::vector<int> closed_arcs;
+  std::vector<int> no_return_arcs;
+  std::vector<int> no_stop;
 };
 
 enum class Objective { paper, deadlock_aware };
@@ -62,19 +69,18 @@ struct CandidateOptions {
   int horizon = 3;
   int candidates = 3;
   int overlap_penalty = 0;  // 0 = automatic: 2 * horizon
-  // The paper's plain problem by default: on the default one-way plant the deadlock-aware
-  // parts measured 1.6-2.7 % fewer tasks (docs/deadlocks.md), so they are opt-in until they
-  // pay for themselves.
-  Objective objective = Objective::paper;
+  Objective objective = Objective::deadlock_aware;
   // Parts of Objective::deadlock_aware (each can be switched off to measure it).
   bool evasion_routes = true;
-  double aging = 0.25;      // weight added per stalled period
+  double aging = 0;         // weight added per stalled period
   int aging_cap = 8;        // stalled periods counted at most
-  double priority = 0.5;    // weight spread of the priority order
+  double priority = 0;      // weight spread of the priority order
   double idle_move_cost = 0.5;  // per arc, for an idle AGV stepping out of the way
   bool sidings = true;          // siding routes and the yielding rule
   double yield_weight = 0.05;   // w_i of a yielding AGV: any progress of the other outweighs its detour
-  bool corridor_entry = true;   // closed_arcs: no entering a corridor against its traffic
+  double in_the_way_cost = 1;   // added to a yielding AGV's routes that end on the other's path
+  bool traffic_blocks = true;   // same-direction and single-vehicle blocks on single-lane corridors
+  int closed_arc_cost = 0;      // extra d* of a closed arc; 0 = automatic: 2 * horizon
 };
 
 RoutingProblem build_problem(const Plant& plant, const DistanceTable& distances,

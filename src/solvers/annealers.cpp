@@ -3,7 +3,9 @@
 #include <algorithm>
 
 #include "routing/qubo.hpp"
+#include "samplers/components.hpp"
 #include "samplers/onehot.hpp"
+#include "samplers/polish.hpp"
 #include "samplers/sa.hpp"
 #include "samplers/sqa.hpp"
 #include "solvers/greedy.hpp"
@@ -45,15 +47,15 @@ void fill_common(SamplerRequest& request, const SolverOptions& options, std::uin
 
 class AnnealingSolver final : public Solver {
  public:
-  AnnealingSolver(std::string name, const SolverOptions& options) : name_(std::move(name)), options_(options) {}
+  AnnealingSolver(std::string name, const SolverOptions& options, const AnnealerSubmission& submission)
+      : name_(std::move(name)), options_(options), submission_(submission) {}
   std::string name() const override { return name_; }
   SolveOutcome solve(const RoutingProblem& problem, std::uint64_t seed) override {
-    AnnealerRun run = run_annealer(name_, problem, options_, seed);
+    AnnealerRun run = run_annealer(name_, problem, options_, seed, submission_);
     SolveOutcome outcome;
-    const int best = run.samples.lowest();
-    if (best >= 0) {
-      outcome.assignment = from_variables(problem, run.samples.sample(best));
-      outcome.energy = run.samples.energies[best];
+    if (!run.plan.empty()) {
+      outcome.assignment = from_variables(problem, run.plan);
+      outcome.energy = run.plan_energy;
     }
     outcome.samples = std::make_shared<const SampleSet>(std::move(run.samples));
     if (run.initial_state)
@@ -64,7 +66,32 @@ class AnnealingSolver final : public Solver {
  private:
   std::string name_;
   SolverOptions options_;
+  AnnealerSubmission submission_;
 };
+
+// The sampler a name selects, on any QUBO of `problem` (the whole one or a component).
+SampleSet sample_with(const std::string& name, const RoutingProblem& problem, const Qubo& qubo,
+                      const SolverOptions& options, std::uint64_t seed,
+                      const std::optional<std::vector<std::uint8_t>>& initial) {
+  if (name.starts_with("sqa")) {
+    SqaRequest request;
+    fill_common(request, options, seed, initial);
+    request.sweeps_per_us = options.sweeps_per_us > 0 ? options.sweeps_per_us : kSqaSweepsPerUs;
+    request.trotter_slices = options.trotter_slices > 0 ? options.trotter_slices : kSqaTrotterSlices;
+    request.temperature_mk = options.temperature_mk;
+    return sample_sqa(qubo, request);
+  }
+  if (name.starts_with("sa-onehot")) {
+    OnehotRequest request;
+    fill_common(request, options, seed, initial);
+    request.sweeps = options.sweeps > 0 ? options.sweeps : kOnehotSweeps;
+    return sample_onehot(problem, qubo, request);
+  }
+  SaRequest request;
+  fill_common(request, options, seed, initial);
+  request.sweeps = options.sweeps > 0 ? options.sweeps : kSaSweeps;
+  return sample_sa(qubo, request);
+}
 
 }  // namespace
 
@@ -76,37 +103,66 @@ bool is_annealer(const std::string& name) {
 
 bool is_reverse_annealer(const std::string& name) { return name.ends_with("-reverse"); }
 
+AnnealerSubmission default_submission(const std::string& name) {
+  AnnealerSubmission submission;
+  submission.by_components = name == "sqa-reverse";
+  return submission;
+}
+
+AnnealerSubmission submission_for(const std::string& name, const SolverOptions& options) {
+  AnnealerSubmission submission = default_submission(name);
+  if (options.submission == "whole") {
+    submission.by_components = false;
+  } else if (options.submission == "components" || options.submission == "components-relative") {
+    submission.by_components = true;
+    submission.relative_costs = options.submission == "components-relative";
+  } else if (!options.submission.empty()) {
+    fail_input("--submission", "\"" + options.submission + "\" is not whole, components or components-relative");
+  }
+  submission.polish = submission.polish || options.postprocess;
+  return submission;
+}
+
+std::string describe(const AnnealerSubmission& s) {
+  std::string text = !s.by_components ? "whole problem" : s.relative_costs ? "by components, relative costs" : "by components";
+  if (s.polish) text += ", + one-hot descent";
+  return text;
+}
+
 AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem, const SolverOptions& options,
-                         std::uint64_t seed) {
+                         std::uint64_t seed, const AnnealerSubmission& submission) {
   if (!is_annealer(name)) fail_input("--solver", "\"" + name + "\" is not an annealing sampler");
   AnnealerRun run;
   if (is_reverse_annealer(name)) run.initial_state = to_variables(problem, greedy_plan(problem));
   const Qubo qubo = build_qubo(problem);
-  if (name.starts_with("sqa")) {
-    SqaRequest request;
-    fill_common(request, options, seed, run.initial_state);
-    request.sweeps_per_us = options.sweeps_per_us > 0 ? options.sweeps_per_us : kSqaSweepsPerUs;
-    request.trotter_slices = options.trotter_slices > 0 ? options.trotter_slices : kSqaTrotterSlices;
-    request.temperature_mk = options.temperature_mk;
-    run.samples = sample_sqa(qubo, request);
-  } else if (name.starts_with("sa-onehot")) {
-    OnehotRequest request;
-    fill_common(request, options, seed, run.initial_state);
-    request.sweeps = options.sweeps > 0 ? options.sweeps : kOnehotSweeps;
-    run.samples = sample_onehot(problem, qubo, request);
+  if (submission.by_components) {
+    if (!options.reinitialize_state)
+      fail_input("--no-reinitialize-state", "chained reads need the whole problem, not one per component");
+    if (options.reads < 1) fail_input("--reads", "must be at least 1");
+    ComponentSampling sampling = sample_by_components(
+        problem, qubo, options.reads, run.initial_state, seed, submission.relative_costs,
+        [&](const ProblemComponent& component, const Qubo& part, const std::optional<std::vector<std::uint8_t>>& start,
+            std::uint64_t part_seed) {
+          SampleSet set = sample_with(name, component.problem, part, options, part_seed, start);
+          if (submission.polish) polish_sample_set(component.problem, part, set);
+          return set;
+        });
+    run.samples = std::move(sampling.samples);
+    run.plan = std::move(sampling.best);
   } else {
-    SaRequest request;
-    fill_common(request, options, seed, run.initial_state);
-    request.sweeps = options.sweeps > 0 ? options.sweeps : kSaSweeps;
-    run.samples = sample_sa(qubo, request);
+    run.samples = sample_with(name, problem, qubo, options, seed, run.initial_state);
+    if (submission.polish) polish_sample_set(problem, qubo, run.samples);
+    run.plan = run.samples.sample(run.samples.lowest());
   }
+  run.plan_energy = qubo.energy(run.plan);
   run.samples.info["solver"] = name;
   return run;
 }
 
-std::unique_ptr<Solver> make_annealer(const std::string& name, const SolverOptions& options) {
+std::unique_ptr<Solver> make_annealer(const std::string& name, const SolverOptions& options,
+                                      const AnnealerSubmission& submission) {
   if (!is_annealer(name)) fail_input("--solver", "\"" + name + "\" is not an annealing sampler");
-  return std::make_unique<AnnealingSolver>(name, options);
+  return std::make_unique<AnnealingSolver>(name, options, submission);
 }
 
 }  // namespace agvroute

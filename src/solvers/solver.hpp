@@ -25,6 +25,10 @@ struct SolverOptions {
   int sweeps = 0;                  // sa / sa-onehot: sweeps per read (0 = default)
   bool reinitialize_state = true;  // reverse anneal: every read starts from the initial state
   std::string anneal_schedule;     // [[t_us, s], ...] as JSON text; empty = the mode's default
+  // How an annealer is given a period (solvers/annealers.hpp): "" = the solver's own way,
+  // "whole", "components" or "components-relative".
+  std::string submission;
+  bool postprocess = false;        // annealers: one-hot descent of every read (classical, not emulation)
 };
 
 struct SampleSet;  // samplers/sample_set.hpp

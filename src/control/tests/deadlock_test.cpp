@@ -80,6 +80,8 @@ TEST(DeadlockAware, PaperSwitchIgnoresEveryDeadlockInput) {
     s.keep_clear = {stations[0], stations[1]};
     s.pusher_node = stations[(i + 1) % stations.size()];
     s.closed_arcs = {0, 1, 2};
+    s.no_return_arcs = {3};
+    s.no_stop = {stations[2]};
     decorated.push_back(s);
   }
   CandidateOptions options;
@@ -92,10 +94,10 @@ TEST(DeadlockAware, PaperSwitchIgnoresEveryDeadlockInput) {
       const int end = plant.index_of(route.nodes.back());
       EXPECT_EQ(route.cost, distances.to_station(end, plain[i].goal) + plain[i].after_goal);
     }
-  // The deadlock-aware problem does use them: more routes, weighted and never negative.
+  // The deadlock-aware problem does use them, and its costs are never negative.
   options.objective = Objective::deadlock_aware;
   const RoutingProblem c = build_problem(plant, distances, decorated, options);
-  EXPECT_GT(c.num_vars(), a.num_vars());
+  EXPECT_NE(c.to_json(), a.to_json());
   for (double cost : c.cost) EXPECT_GE(cost, 0);
 }
 

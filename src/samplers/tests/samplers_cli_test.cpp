@@ -1,6 +1,8 @@
 // The annealers through the controller and the command line.
 #include <gtest/gtest.h>
 
+#include "testing/cli_runner.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -18,22 +20,8 @@ using namespace agvroute;
 
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;
-};
-
-CommandResult run(const std::string& arguments) {
-  const std::string command = std::string(AGVROUTE_BINARY) + " " + arguments + " 2>&1";
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using agvroute::testing::CommandResult;
+CommandResult run(const std::string& arguments) { return agvroute::testing::run_agvroute(arguments); }
 
 std::filesystem::path temp_dir() {
   const auto dir = std::filesystem::temp_directory_path() / ("agvroute-samplers-" + std::to_string(::getpid()));

@@ -1,0 +1,132 @@
+// Sampling by conflict components; see components.hpp for the rules.
+#include "samplers/components.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "samplers/sparse_model.hpp"
+#include "util/errors.hpp"
+#include "util/rng.hpp"
+
+namespace agvroute {
+
+namespace {
+
+double cheapest_cost(const RoutingProblem& problem, int agv) {
+  return *std::min_element(problem.cost.begin() + problem.group_begin[agv],
+                           problem.cost.begin() + problem.group_begin[agv + 1]);
+}
+
+// The route an AGV without conflicts takes: its initial route if that is among the cheapest,
+// otherwise the first cheapest.
+int lone_agv_route(const RoutingProblem& problem, int agv, const std::optional<std::vector<std::uint8_t>>& initial) {
+  const int begin = problem.group_begin[agv];
+  const double low = cheapest_cost(problem, agv);
+  if (initial)
+    for (int v = begin; v < problem.group_begin[agv + 1]; ++v)
+      if ((*initial)[v] && problem.cost[v] == low) return v - begin;
+  for (int v = begin;; ++v)
+    if (problem.cost[v] == low) return v - begin;
+}
+
+}  // namespace
+
+std::vector<ProblemComponent> multi_agv_components(const RoutingProblem& problem, bool relative_costs) {
+  std::vector<ProblemComponent> out;
+  for (const auto& agvs : conflict_components(problem)) {
+    if (agvs.size() < 2) continue;
+    ProblemComponent component;
+    component.agvs = agvs;
+    component.problem.horizon = problem.horizon;
+    for (int i : agvs) {
+      component.problem.agv_ids.push_back(problem.agv_ids[i]);
+      std::vector<CandidateRoute> routes = problem.routes[i];
+      if (relative_costs) {
+        const double low = cheapest_cost(problem, i);
+        for (auto& route : routes) route.cost -= low;
+        component.cost_shift += low;
+      }
+      component.problem.routes.push_back(std::move(routes));
+      for (int v = problem.group_begin[i]; v < problem.group_begin[i + 1]; ++v) component.variables.push_back(v);
+    }
+    component.problem.finalize();
+    out.push_back(std::move(component));
+  }
+  return out;
+}
+
+Qubo component_qubo(const ProblemComponent& component) {
+  Qubo qubo = build_qubo(component.problem);
+  qubo.offset += component.cost_shift;
+  return qubo;
+}
+
+ComponentSampling sample_by_components(const RoutingProblem& problem, const Qubo& whole_qubo, int num_reads,
+                                       const std::optional<std::vector<std::uint8_t>>& initial, std::uint64_t seed,
+                                       bool relative_costs, const ComponentSampler& sampler) {
+  const int n = problem.num_vars();
+  if (initial && static_cast<int>(initial->size()) != n)
+    fail_input("components", fmt::format("initial_state: expected {} values, got {}", n, initial->size()));
+  // Every read starts from the lone AGVs' routes; components overwrite their own variables.
+  std::vector<std::uint8_t> base(n, 0);
+  for (int i = 0; i < problem.num_agvs(); ++i)
+    base[problem.group_begin[i] + lone_agv_route(problem, i, initial)] = 1;
+  ComponentSampling out;
+  out.best = base;
+  std::vector<std::uint8_t> rows;
+  rows.reserve(static_cast<std::size_t>(n) * num_reads);
+  for (int k = 0; k < num_reads; ++k) rows.insert(rows.end(), base.begin(), base.end());
+
+  const std::vector<ProblemComponent> components = multi_agv_components(problem, relative_costs);
+  double wall_us = 0;
+  std::optional<double> qpu_us;
+  nlohmann::json info = nlohmann::json::object();
+  nlohmann::json parts = nlohmann::json::array();
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    const ProblemComponent& component = components[c];
+    const std::size_t m = component.variables.size();
+    std::optional<std::vector<std::uint8_t>> start;
+    if (initial) {
+      start.emplace(m);
+      for (std::size_t v = 0; v < m; ++v) (*start)[v] = (*initial)[component.variables[v]];
+    }
+    const SampleSet set = sampler(component, component_qubo(component), start, derive_seed(seed, c));
+    if (set.num_rows() != num_reads || set.num_variables != static_cast<int>(m))
+      throw std::logic_error("sample_by_components: the component sampler returned the wrong shape");
+    for (int k = 0; k < num_reads; ++k) {
+      const std::uint8_t* x = set.row_data(k);
+      std::uint8_t* row = rows.data() + static_cast<std::size_t>(k) * n;
+      for (std::size_t v = 0; v < m; ++v) row[component.variables[v]] = x[v];
+    }
+    const std::uint8_t* lowest = set.row_data(set.lowest());
+    for (std::size_t v = 0; v < m; ++v) out.best[component.variables[v]] = lowest[v];
+    wall_us += set.timing.total_wall_us;
+    if (set.timing.qpu_anneal_time_per_sample_us)
+      qpu_us = std::max(qpu_us.value_or(0.0), *set.timing.qpu_anneal_time_per_sample_us);
+    if (c == 0) info = set.info;
+    nlohmann::json part = {{"agvs", component.agvs.size()}, {"num_variables", m}};
+    if (set.info.contains("scale_factor")) part["scale_factor"] = set.info["scale_factor"];
+    parts.push_back(std::move(part));
+  }
+
+  const SparseQubo energy_model(whole_qubo);
+  SampleSet& samples = out.samples;
+  samples.num_variables = n;
+  samples.samples = std::move(rows);
+  samples.energies.resize(num_reads);
+  for (int k = 0; k < num_reads; ++k) samples.energies[k] = energy_model.energy(samples.row_data(k));
+  samples.num_occurrences.assign(num_reads, 1);
+  samples.timing.total_wall_us = wall_us;
+  samples.timing.wall_time_per_read_us = num_reads > 0 ? wall_us / num_reads : 0;
+  samples.timing.qpu_anneal_time_per_sample_us = qpu_us;
+  info.erase("scale_factor");
+  info["seed"] = seed;
+  info["by_components"] = true;
+  info["relative_costs"] = relative_costs;
+  info["components"] = std::move(parts);
+  samples.info = std::move(info);
+  return out;
+}
+
+}  // namespace agvroute

@@ -1,0 +1,38 @@
+// `agvroute bench quality` end to end on a small run: one table row per solver, exact solvers
+// at 100 %, bad --submission values refused with exit 2.
+#include <gtest/gtest.h>
+
+#include "testing/cli_runner.hpp"
+
+#include <array>
+#include <cstdio>
+#include <regex>
+#include <string>
+
+namespace {
+
+using agvroute::testing::CommandResult;
+CommandResult run_cli(const std::string& arguments) { return agvroute::testing::run_agvroute(arguments); }
+
+}  // namespace
+
+TEST(BenchQualityCli, PrintsOneRowPerSolver) {
+  const CommandResult r = run_cli(
+      "bench quality --agvs 8 --iterations 6 --seed 2 --solvers exact,greedy,sqa-reverse --reads 3 --trotter 4 "
+      "--postprocess");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::regex periods(R"((\d+) non-trivial periods)");
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(r.output, match, periods)) << r.output;
+  const std::string n = match[1];
+  EXPECT_NE(r.output.find("| exact | time limit 10 s | " + n + " | 100.0 % |"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| greedy | - | " + n + " | "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| sqa-reverse | 3 reads"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("by components, + one-hot descent"), std::string::npos) << r.output;
+}
+
+TEST(BenchQualityCli, BadSubmissionIsAnInputError) {
+  const CommandResult r = run_cli("bench quality --submission sideways");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--submission: sideways"), std::string::npos) << r.output;
+}
