@@ -44,7 +44,9 @@ void run_simulate(const SimulateFlags& flags) {
     write_text_file_atomically(out / "trace.json", trace_json(result).dump() + "\n");
     write_text_file_atomically(out / "summary.json", summary.dump(2) + "\n");
   }
-  fmt::print("solver {}: {} AGVs, {} periods of {} steps on {}\n", result.solver, config.agvs, config.iterations,
+  const std::string objective = summary["objective"].get<std::string>();
+  fmt::print("solver {}{}: {} AGVs, {} periods of {} steps on {}\n", result.solver,
+             objective == result.solver ? "" : " (" + objective + " objective)", config.agvs, config.iterations,
              config.candidates.horizon, plant.name().empty() ? "plant" : plant.name());
   fmt::print("  completed tasks   {}\n", result.completed_tasks);
   fmt::print("  working rate      {:.1f} %\n", 100 * result.working_rate);
