@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "samplers/sampler_common.hpp"
 #include "samplers/sparse_model.hpp"
 #include "util/errors.hpp"
 #include "util/rng.hpp"
@@ -64,7 +65,7 @@ Qubo component_qubo(const ProblemComponent& component) {
 
 ComponentSampling sample_by_components(const RoutingProblem& problem, const Qubo& whole_qubo, int num_reads,
                                        const std::optional<std::vector<std::uint8_t>>& initial, std::uint64_t seed,
-                                       bool relative_costs, const ComponentSampler& sampler) {
+                                       bool relative_costs, const ComponentSampler& sampler, int threads) {
   const int n = problem.num_vars();
   if (initial && static_cast<int>(initial->size()) != n)
     fail_input("components", fmt::format("initial_state: expected {} values, got {}", n, initial->size()));
@@ -83,15 +84,26 @@ ComponentSampling sample_by_components(const RoutingProblem& problem, const Qubo
   std::optional<double> qpu_us;
   nlohmann::json info = nlohmann::json::object();
   nlohmann::json parts = nlohmann::json::array();
+  const int count = static_cast<int>(components.size());
+  std::vector<SampleSet> sets(count);
+  auto sample_component = [&](int c, int component_threads) {
+    const ProblemComponent& component = components[c];
+    std::optional<std::vector<std::uint8_t>> start;
+    if (initial) {
+      start.emplace(component.variables.size());
+      for (std::size_t v = 0; v < component.variables.size(); ++v) (*start)[v] = (*initial)[component.variables[v]];
+    }
+    sets[c] = sampler(component, component_qubo(component), start, derive_seed(seed, c), component_threads);
+  };
+  // Each component's SampleSet depends only on it and its seed, so who samples it is free.
+  if (threads > 1 && count >= threads)
+    run_reads(count, threads, seed, [&](int c, Rng&, int) { sample_component(c, 1); });
+  else
+    for (int c = 0; c < count; ++c) sample_component(c, threads);
   for (std::size_t c = 0; c < components.size(); ++c) {
     const ProblemComponent& component = components[c];
     const std::size_t m = component.variables.size();
-    std::optional<std::vector<std::uint8_t>> start;
-    if (initial) {
-      start.emplace(m);
-      for (std::size_t v = 0; v < m; ++v) (*start)[v] = (*initial)[component.variables[v]];
-    }
-    const SampleSet set = sampler(component, component_qubo(component), start, derive_seed(seed, c));
+    const SampleSet& set = sets[c];
     if (set.num_rows() != num_reads || set.num_variables != static_cast<int>(m))
       throw std::logic_error("sample_by_components: the component sampler returned the wrong shape");
     for (int k = 0; k < num_reads; ++k) {

@@ -25,7 +25,7 @@
 // How to call:
 //   ComponentSampling run = sample_by_components(problem, build_qubo(problem), 100, greedy_x, seed, false,
 //       [&](const ProblemComponent&, const Qubo& qubo, const std::optional<std::vector<std::uint8_t>>& initial,
-//           std::uint64_t seed) {
+//           std::uint64_t seed, int threads) {
 //         SqaRequest request;  request.num_reads = 100;  request.seed = seed;  ...
 //         return sample_sqa(qubo, request);
 //       });
@@ -54,10 +54,11 @@ std::vector<ProblemComponent> multi_agv_components(const RoutingProblem& problem
 // the offset, so that a feasible energy is the component's objective.
 Qubo component_qubo(const ProblemComponent& component);
 
-// (the component, its QUBO, its part of the initial state, its seed) -> its SampleSet.
+// (the component, its QUBO, its part of the initial state, its seed, the threads it may use)
+// -> its SampleSet.
 using ComponentSampler = std::function<SampleSet(const ProblemComponent& component, const Qubo& qubo,
                                                  const std::optional<std::vector<std::uint8_t>>& initial,
-                                                 std::uint64_t seed)>;
+                                                 std::uint64_t seed, int threads)>;
 
 struct ComponentSampling {
   SampleSet samples;
@@ -66,8 +67,10 @@ struct ComponentSampling {
 
 // `sampler` must return num_reads rows, one per read (answer_mode raw), each a 0/1 sample of
 // the QUBO it is given. `initial`: 0/1 per variable of the whole problem, or nothing.
+// `threads`: with at least that many components they are sampled side by side, one thread
+// each; otherwise one after the other, each with all the threads. The result is the same.
 ComponentSampling sample_by_components(const RoutingProblem& problem, const Qubo& whole_qubo, int num_reads,
                                        const std::optional<std::vector<std::uint8_t>>& initial, std::uint64_t seed,
-                                       bool relative_costs, const ComponentSampler& sampler);
+                                       bool relative_costs, const ComponentSampler& sampler, int threads = 1);
 
 }  // namespace agvroute

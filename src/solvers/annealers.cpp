@@ -142,11 +142,14 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
     ComponentSampling sampling = sample_by_components(
         problem, qubo, options.reads, run.initial_state, seed, submission.relative_costs,
         [&](const ProblemComponent& component, const Qubo& part, const std::optional<std::vector<std::uint8_t>>& start,
-            std::uint64_t part_seed) {
-          SampleSet set = sample_with(name, component.problem, part, options, part_seed, start);
+            std::uint64_t part_seed, int threads) {
+          SolverOptions component_options = options;
+          component_options.threads = threads;
+          SampleSet set = sample_with(name, component.problem, part, component_options, part_seed, start);
           if (submission.polish) polish_sample_set(component.problem, part, set);
           return set;
-        });
+        },
+        options.threads);
     run.samples = std::move(sampling.samples);
     run.plan = std::move(sampling.best);
   } else {

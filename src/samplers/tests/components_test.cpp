@@ -130,7 +130,7 @@ TEST(ComponentsSampling, ReadKIsTheUnionOfTheComponentsReadsK) {
   const ComponentSampling run = sample_by_components(
       problem, qubo, reads, std::nullopt, 77, false,
       [&](const ProblemComponent&, const Qubo& part, const std::optional<std::vector<std::uint8_t>>& initial,
-          std::uint64_t seed) {
+          std::uint64_t seed, int) {
         EXPECT_FALSE(initial.has_value());
         return sa_on(part, seed);
       });
@@ -164,7 +164,7 @@ TEST(ComponentsSampling, LoneAgvKeepsACheapestInitialRoute) {
   const ComponentSampling run = sample_by_components(
       problem, build_qubo(problem), 2, start, 1, false,
       [&](const ProblemComponent& c, const Qubo&, const std::optional<std::vector<std::uint8_t>>& initial,
-          std::uint64_t) {
+          std::uint64_t, int) {
         EXPECT_TRUE(initial.has_value());
         SampleSet set;
         set.num_variables = c.problem.num_vars();
