@@ -92,6 +92,12 @@ if(AGVROUTE_BUILD_TESTS)
   add_test(NAME experiment.committed_report_matches_csvs
     COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/plot_results.py --check
       ${CMAKE_SOURCE_DIR}/docs/results ${CMAKE_SOURCE_DIR}/docs/results.md)
+  # ... and the current code must still produce those CSVs: the last job of each experiment
+  # is run again and compared, measured times aside (tools/check_reproducible.py).
+  add_test(NAME experiment.committed_results_reproduce
+    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_reproducible.py $<TARGET_FILE:agvroute>
+      ${CMAKE_SOURCE_DIR}/docs/results)
+  set_tests_properties(experiment.committed_results_reproduce PROPERTIES TIMEOUT 900)
 endif()
 
 if(AGVROUTE_BUILD_BENCH)
