@@ -93,7 +93,11 @@ void add_simulate_command(CLI::App& app) {
                   "deadlock-aware: siding routes and the rule for who yields in a head-on meeting")
       ->capture_default_str();
   cmd->add_option("--traffic-blocks", flags->config.candidates.traffic_blocks,
-                  "deadlock-aware: one-direction and one-vehicle blocks on single-lane corridors")
+                  "deadlock-aware: one-direction blocks on single-lane corridors, last-in-first-out dead ends")
+      ->capture_default_str();
+  cmd->add_option("--dead-end-stack", flags->config.candidates.dead_end_stack,
+                  "deadlock-aware: a dead end takes a further AGV when all inside are deeper in than it must go "
+                  "(false: one AGV at a time)")
       ->capture_default_str();
   cmd->add_option("--aging", flags->config.candidates.aging, "deadlock-aware: weight added per stalled period")
       ->capture_default_str()->check(CLI::NonNegativeNumber);

@@ -187,7 +187,7 @@ SimulationResult simulate(const Plant& plant, Solver& solver, const SimulationCo
   if (step_planner) pibt.emplace(plant, distances, n, derive_seed(config.seed, 0x9b));
   DeadlockTracker deadlocks(n);
   YieldRule yield_rule(n);
-  TrafficBlocks blocks(plant);
+  TrafficBlocks blocks(plant, config.candidates.dead_end_stack);
   const bool aware = config.candidates.objective == Objective::deadlock_aware;
 
   result.positions.push_back(ids_now());
@@ -244,8 +244,10 @@ SimulationResult simulate(const Plant& plant, Solver& solver, const SimulationCo
         AgvPlanState& s = plan_state[i];
         s.node = agv.node;
         s.goal = goals[i];
-        if (agv.task && !agv.loaded)
+        if (agv.task && !agv.loaded) {
           s.after_goal = distances.to_station(plant.index_of(agv.task->pickup), plant.index_of(agv.task->dropoff));
+          s.next_goal = plant.index_of(agv.task->dropoff);
+        }
         s.stall_periods = agv.stall_periods;
         next_of[i] = preferred_next(plant, distances, agv.node, goals[i]);
         s.blocked = next_of[i] >= 0 && standing[next_of[i]] >= 0;

@@ -104,9 +104,9 @@ CorridorMap::CorridorMap(const Plant& plant) : corridor_(plant.num_nodes(), -1),
   }
 }
 
-TrafficBlocks::TrafficBlocks(const Plant& plant, int drain_after)
-    : map_(plant), flow_to_(map_.corridors().size(), -1), owner_(map_.corridors().size(), -1),
-      held_(map_.corridors().size(), std::vector<int>(2, 0)), drain_after_(drain_after) {}
+TrafficBlocks::TrafficBlocks(const Plant& plant, bool stack_entry, int drain_after)
+    : map_(plant), flow_to_(map_.corridors().size(), -1),
+      held_(map_.corridors().size(), std::vector<int>(2, 0)), drain_after_(drain_after), stack_entry_(stack_entry) {}
 
 void TrafficBlocks::apply(const Plant& plant, const DistanceTable& distances, std::vector<AgvPlanState>& fleet,
                           int horizon) {
@@ -178,25 +178,52 @@ void TrafficBlocks::apply(const Plant& plant, const DistanceTable& distances, st
     const auto& occ = occupants[c];
     auto inside = [&](int i) { return map_.corridor_of(fleet[i].node) == c; };
     auto outside = [&](int i) { return !inside(i); };
-    if (corridor.ends.size() == 1) {  // single-vehicle block
+    if (corridor.ends.size() == 1) {  // a dead end: a stack, last in, first out
       const CorridorMap::End& mouth = corridor.ends[0];
-      if (occ.size() >= 2) {
-        owner_[c] = -1;
-        for (std::size_t k = 0; k + 1 < corridor.nodes.size(); ++k)
+      // The deepest position an AGV must reach in here before it leaves (-1: none).
+      auto target = [&](int i) {
+        int deepest = -1;
+        for (int node : {fleet[i].goal, fleet[i].next_goal})
+          if (node >= 0 && map_.corridor_of(node) == c) deepest = std::max(deepest, map_.position(node));
+        return deepest;
+      };
+      std::vector<int> stack = occ;  // shallowest first
+      std::sort(stack.begin(), stack.end(),
+                [&](int a, int b) { return map_.position(fleet[a].node) < map_.position(fleet[b].node); });
+      bool consistent = true;  // nobody needs to get past the AGV deeper in than itself
+      for (std::size_t k = 0; k + 1 < stack.size(); ++k)
+        consistent = consistent && target(stack[k]) < map_.position(fleet[stack[k + 1]].node);
+      int admitted = -1;
+      if (consistent) {
+        const int shallowest = stack.empty() ? static_cast<int>(corridor.nodes.size())
+                                             : map_.position(fleet[stack[0]].node);
+        const bool one_at_a_time = !stack_entry_ && !stack.empty();
+        // Only the nearest requester may go in: one further back waits behind it anyway.
+        const Request* best = nullptr;
+        for (const Request& r : requests[c])
+          if (!best || better_request(r, *best)) best = &r;
+        if (best && !one_at_a_time &&
+            (stack.empty() || (target(best->agv) >= 0 && target(best->agv) < shallowest)))
+          admitted = best->agv;
+      } else if (false) {
+        for (std::size_t k = 0; k + 1 < corridor.nodes.size(); ++k)  // all out, shallowest first
           close_behind(plant.arc_between(corridor.nodes[k], corridor.nodes[k + 1]), c);
-      } else if (occ.size() == 1) {
-        owner_[c] = occ[0];
-      } else if (requests[c].empty()) {
-        owner_[c] = -1;
-      } else {
-        owner_[c] = std::min_element(requests[c].begin(), requests[c].end(), better_request)->agv;
       }
+      if (admitted >= 0) stack.insert(stack.begin(), admitted);
+      // Whoever is still heading in keeps the ones deeper in from coming up to its target.
+      for (std::size_t k = 0; consistent && k + 1 < stack.size(); ++k) {
+        const int t = target(stack[k]);
+        const int at = map_.corridor_of(fleet[stack[k]].node) == c ? map_.position(fleet[stack[k]].node) : -1;
+        if (t <= at) continue;
+        const int arc = plant.arc_between(corridor.nodes[t + 1], corridor.nodes[t]);
+        for (std::size_t d = k + 1; d < stack.size(); ++d) fleet[stack[d]].closed_arcs.push_back(arc);
+      }
+      auto member = [&](int i) { return std::find(stack.begin(), stack.end(), i) != stack.end(); };
       for (const Request& r : requests[c])
-        if (owner_[c] >= 0 && owner_[c] != r.agv) holder_ahead_[r.agv] = owner_[c];
-      if (occ.size() >= 2 || owner_[c] >= 0) {
-        const int owner = owner_[c];
-        close_for(mouth.entry_arc, [&](int i) { return i != owner; });
-        no_stop_for(mouth.outside, [&](int i) { return i != owner && outside(i); });
+        if (!member(r.agv) && !stack.empty()) holder_ahead_[r.agv] = stack[0];
+      if (!stack.empty()) {
+        close_for(mouth.entry_arc, [&](int i) { return !member(i); });
+        no_stop_for(mouth.outside, [&](int i) { return !member(i); });
       }
       continue;
     }

@@ -14,9 +14,14 @@
 //     distance d* is measured with the closed arcs (routing/candidates.hpp), so going on is
 //     progress for it. The flow turns only once the corridor is empty; when AGVs have waited
 //     `drain_after` periods at the closed end, the open end closes too, so it empties.
-//   - a dead end is a single-vehicle block: one AGV at a time (the requester nearest its
-//     entry, then the higher priority), so whoever is inside can always come out. If several
-//     are inside (possible only at the start), the arcs deeper in are closed until one is left.
+//   - a dead end is a stack, filled and emptied last in, first out: the requester nearest its
+//     entry (nobody stands between it and the entry) may go in when the dead end is empty, or
+//     when every AGV inside is deeper in than the deepest point it must reach (its goal, and
+//     its drop-off if that is in here too); while it is still heading in, the arc onto that
+//     point is closed to the AGVs deeper in, so they cannot come up and meet it. So nobody
+//     inside ever needs to get past anybody. (With stack_entry off: one AGV at a time.) When
+//     a new task does send an AGV past one deeper in, nobody else enters until the yield rule
+//     has sorted them out (control/yielding.hpp).
 //   - nobody outside a block may end a route on the junction its AGVs come out onto, so a
 //     queue for a block never plugs the block's own exit.
 #include <vector>
@@ -53,7 +58,9 @@ std::vector<int> preferred_path(const Plant& plant, const DistanceTable& distanc
 
 class TrafficBlocks {
  public:
-  explicit TrafficBlocks(const Plant& plant, int drain_after = 2);
+  // stack_entry: a dead end takes a further AGV while the ones inside are all deeper in than
+  // where it has to go (last in, first out); otherwise one AGV at a time.
+  explicit TrafficBlocks(const Plant& plant, bool stack_entry = true, int drain_after = 2);
   const CorridorMap& corridors() const { return map_; }
   // `fleet` comes with node, goal and rank set; this sets closed_arcs and no_stop, and keeps
   // the blocks' state (flow directions, owners, waiting times) for the next period.
@@ -66,10 +73,10 @@ class TrafficBlocks {
  private:
   CorridorMap map_;
   std::vector<int> flow_to_;             // through corridors: end index the traffic flows to, -1 free
-  std::vector<int> owner_;               // dead ends: the AGV allowed in, -1 none
   std::vector<std::vector<int>> held_;   // [corridor][end]: periods a requester has waited there
   std::vector<int> holder_ahead_;
   int drain_after_;
+  bool stack_entry_;
 };
 
 }  // namespace agvroute

@@ -17,8 +17,8 @@
 // two-way roads, all inside the problem so that every solver sees it. On a plant without
 // two-way roads it builds the paper's problem (idle AGVs aside: they pay to wander):
 //   - traffic blocks (AgvPlanState::closed_arcs, no_return_arcs, no_stop; set by
-//     control/traffic_blocks.hpp): single-lane corridors are one-direction or one-vehicle
-//     blocks. Routes never take a closed arc, and d* is measured with the closed arcs
+//     control/traffic_blocks.hpp): single-lane corridors are one-direction blocks, dead ends
+//     are filled and emptied last in, first out. Routes never take a closed arc, and d* is measured with the closed arcs
 //     priced in, so an AGV whose way back is closed goes on and round;
 //   - evasion routes: an AGV within H arcs of a two-way road that is blocked (its preferred
 //     next node is occupied) or has stalled also gets routes that leave by its other arcs
@@ -41,6 +41,7 @@ struct AgvPlanState {
   int node = 0;         // current node index
   int goal = -1;        // node index of the current goal, or -1 when idle
   int after_goal = 0;   // distance still to go once the goal is reached (pick-up -> drop-off)
+  int next_goal = -1;   // node index of the drop-off while heading for the pick-up, else -1
   // Read only by Objective::deadlock_aware:
   int stall_periods = 0;  // consecutive periods with a task and no move
   double rank = 0;        // priority in [0, 1), higher yields less
@@ -79,7 +80,8 @@ struct CandidateOptions {
   bool sidings = true;          // siding routes and the yielding rule
   double yield_weight = 0.05;   // w_i of a yielding AGV: any progress of the other outweighs its detour
   double in_the_way_cost = 1;   // added to a yielding AGV's routes that end on the other's path
-  bool traffic_blocks = true;   // same-direction and single-vehicle blocks on single-lane corridors
+  bool traffic_blocks = true;   // same-direction blocks and last-in-first-out dead ends on single-lane corridors
+  bool dead_end_stack = true;   // a dead end takes AGVs last in, first out (false: one at a time)
   int closed_arc_cost = 0;      // extra d* of a closed arc; 0 = automatic: 2 * horizon
 };
 

@@ -54,29 +54,40 @@ TEST(CorridorMap, FindsTheAislesOfTheWarehouseAndTheSpursOfTheMixedPlant) {
   EXPECT_TRUE(CorridorMap(Plant::default_plant()).corridors().empty());  // all one-way
 }
 
-TEST(TrafficBlocks, ADeadEndTakesOneAgvAtATimeAndItsJunctionStaysClear) {
+TEST(TrafficBlocks, ADeadEndFillsLastInFirstOutAndItsJunctionStaysClear) {
   const Plant plant = repo_plant("warehouse-two-way.json");
   const DistanceTable distances(plant);
   TrafficBlocks blocks(plant);
+  // The dead-end aisle at x = 3: mouth 51 (junction 3), station 52, 53, 54, station 55, tip 56.
   const int entry = plant.arc_between(plant.index_of(3), plant.index_of(51));
-  // Two AGVs head for stations in the dead-end aisle at x = 3; the nearer one gets it.
+  // Two AGVs head for stations in the empty aisle; the nearer one goes in first.
   std::vector<AgvPlanState> fleet{agv_at(plant, 2, 52), agv_at(plant, 1, 55, 0.9)};
   blocks.apply(plant, distances, fleet, 3);
   EXPECT_FALSE(contains(fleet[0].closed_arcs, entry));
   EXPECT_TRUE(contains(fleet[1].closed_arcs, entry));
   EXPECT_TRUE(contains(fleet[1].no_stop, plant.index_of(3)));
   EXPECT_EQ(blocks.holder_ahead(1), 0);
-  // Once the first is inside, the other still may not enter or wait on the junction.
+  // Once the first is inside, the second (bound deeper than the first stands) may not follow,
+  // nor wait on the junction.
   fleet = {agv_at(plant, 51, 52), agv_at(plant, 2, 55, 0.9)};
   blocks.apply(plant, distances, fleet, 3);
   EXPECT_TRUE(fleet[0].closed_arcs.empty() && fleet[0].no_return_arcs.empty());
   EXPECT_TRUE(contains(fleet[1].closed_arcs, entry));
-  // Its routes stop short of the junction: none ends on node 3 or enters the aisle.
   const RoutingProblem problem = build_problem(plant, distances, fleet, CandidateOptions{});
-  for (const auto& route : problem.routes[1]) {
+  for (const auto& route : problem.routes[1]) {  // its routes stop short of the junction
     EXPECT_NE(route.nodes.back(), 3);
     EXPECT_FALSE(contains(route.nodes, 51));
   }
+  // But one bound for 52 may follow an AGV that is deeper in (at 54, going on to 55), and that
+  // one may not come back up onto 52 while the newcomer is on its way there.
+  fleet = {agv_at(plant, 54, 55), agv_at(plant, 2, 52)};
+  blocks.apply(plant, distances, fleet, 3);
+  EXPECT_FALSE(contains(fleet[1].closed_arcs, entry));
+  EXPECT_TRUE(contains(fleet[0].closed_arcs, plant.arc_between(plant.index_of(53), plant.index_of(52))));
+  // One at a time when stacking is off.
+  TrafficBlocks single(plant, /*stack_entry=*/false);
+  single.apply(plant, distances, fleet, 3);
+  EXPECT_TRUE(contains(fleet[1].closed_arcs, entry));
 }
 
 TEST(TrafficBlocks, ACorridorFlowsOneWayAndWhoeverIsInsideGoesOnAndRound) {
