@@ -205,10 +205,7 @@ void TrafficBlocks::apply(const Plant& plant, const DistanceTable& distances, st
         if (best && !one_at_a_time &&
             (stack.empty() || (target(best->agv) >= 0 && target(best->agv) < shallowest)))
           admitted = best->agv;
-      } else if (false) {
-        for (std::size_t k = 0; k + 1 < corridor.nodes.size(); ++k)  // all out, shallowest first
-          close_behind(plant.arc_between(corridor.nodes[k], corridor.nodes[k + 1]), c);
-      }
+      }  // else a new task sends someone past an AGV deeper in: nobody enters, the yield rule acts
       if (admitted >= 0) stack.insert(stack.begin(), admitted);
       // Whoever is still heading in keeps the ones deeper in from coming up to its target.
       for (std::size_t k = 0; consistent && k + 1 < stack.size(); ++k) {
