@@ -35,8 +35,6 @@ const RoutingProblem& generated_problem() {
       for (int r = 0; r < 3; ++r) {
         CandidateRoute route{{i, r}, static_cast<double>(rng.below(6)), {}};
         for (int t = 0; t < 2; ++t) route.claims.push_back(static_cast<std::int64_t>(rng.below(60)) * 2 + t);
-        std::sort(route.claims.begin(), route.claims.end());
-        route.claims.erase(std::unique(route.claims.begin(), route.claims.end()), route.claims.end());
         routes.push_back(route);
       }
       p.routes.push_back(routes);

@@ -103,7 +103,6 @@ CandidateRoute make_route(const Plant& plant, std::vector<int> nodes, int horizo
       route.claims.push_back(static_cast<std::int64_t>(segment_resource(plant, plant.arc(arc).segment)) * horizon + t - 1);
     }
   }
-  std::sort(route.claims.begin(), route.claims.end());
   for (int& v : nodes) v = plant.node(v).id;
   route.nodes = std::move(nodes);
   return route;

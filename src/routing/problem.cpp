@@ -18,7 +18,9 @@ void RoutingProblem::finalize() {
   // Row key -> variables, kept ordered so every derived view is deterministic.
   std::map<std::int64_t, std::vector<int>> rows;
   for (int i = 0; i < num_agvs(); ++i) {
-    for (const CandidateRoute& route : routes[i]) {
+    for (CandidateRoute& route : routes[i]) {
+      std::sort(route.claims.begin(), route.claims.end());
+      route.claims.erase(std::unique(route.claims.begin(), route.claims.end()), route.claims.end());
       const int var = static_cast<int>(cost.size());
       agv_of.push_back(i);
       cost.push_back(route.cost);
@@ -96,8 +98,6 @@ RoutingProblem RoutingProblem::from_json(const nlohmann::json& doc, const std::s
       } catch (const nlohmann::json::exception&) {
         fail_input(route_where, "malformed route");
       }
-      std::sort(route.claims.begin(), route.claims.end());
-      route.claims.erase(std::unique(route.claims.begin(), route.claims.end()), route.claims.end());
       group.push_back(std::move(route));
     }
     problem.routes.push_back(std::move(group));

@@ -44,7 +44,7 @@ struct RoutingProblem {
   };
   std::vector<std::vector<Conflict>> conflicts;
 
-  void finalize();  // fills the derived views from routes
+  void finalize();  // sorts each route's claims (no repeats) and fills the derived views
   int num_agvs() const { return static_cast<int>(routes.size()); }
   int num_vars() const { return static_cast<int>(cost.size()); }
   int group_size(int agv) const { return group_begin[agv + 1] - group_begin[agv]; }

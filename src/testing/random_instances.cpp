@@ -44,8 +44,6 @@ RoutingProblem random_synthetic_problem(std::uint64_t seed, int agvs, int max_ro
           const auto r = rng.below(4) == 0 ? rng.below(agvs) : agvs + rng.below(resources);
           route.claims.push_back(static_cast<std::int64_t>(r) * 2 + t);
         }
-        std::sort(route.claims.begin(), route.claims.end());
-        route.claims.erase(std::unique(route.claims.begin(), route.claims.end()), route.claims.end());
       }
       group.push_back(std::move(route));
     }

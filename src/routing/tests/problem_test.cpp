@@ -83,6 +83,18 @@ TEST(Candidates, AlternativeRoutesAreDissimilarWhereTheyStart) {
   EXPECT_EQ(first_steps.size(), 2u);
 }
 
+TEST(Problem, FinalizeSortsClaimsAndDropsRepeats) {
+  RoutingProblem problem;
+  problem.horizon = 1;
+  problem.agv_ids = {0, 1};
+  problem.routes = {{{{0}, 1, {7, 3, 7}}}, {{{1}, 0, {3}}}};
+  problem.finalize();
+  EXPECT_EQ(problem.routes[0][0].claims, (std::vector<std::int64_t>{3, 7}));
+  ASSERT_EQ(problem.conflicts[0].size(), 1u);
+  EXPECT_EQ(problem.conflicts[0][0].var, 1);
+  EXPECT_EQ(problem.conflicts[0][0].shared_rows, 1);  // the repeated claim counts once
+}
+
 TEST(Instance, RoundTripsThroughJson) {
   const RoutingProblem p = testkit::random_plant_problem(Plant::default_plant(), 7, 5, 3, 3);
   const RoutingProblem q = RoutingProblem::from_json(p.to_json(), "round-trip");

@@ -31,8 +31,6 @@ inline RoutingProblem random_problem(std::uint64_t seed, int agvs = 5, int max_r
         const int resource = static_cast<int>(rng.below(shared_resources));
         route.claims.push_back(static_cast<std::int64_t>(resource) * problem.horizon + t - 1);
       }
-      std::sort(route.claims.begin(), route.claims.end());
-      route.claims.erase(std::unique(route.claims.begin(), route.claims.end()), route.claims.end());
       routes.push_back(route);
     }
     problem.routes.push_back(routes);
