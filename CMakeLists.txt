@@ -9,6 +9,11 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
+# Rebuilds on a 2-core machine are slow: use ccache when it is there (scripts/setup.sh installs it).
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
 
 option(AGVROUTE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AGVROUTE_BUILD_BENCH "Build the Google Benchmark targets" ON)

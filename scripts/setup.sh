@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages agvroute needs to build, test and draw figures.
 # Safe to run again: it installs only what is missing.
 set -euo pipefail
-packages=(build-essential cmake pkg-config git
+packages=(build-essential cmake pkg-config git ccache
   coinor-libcbc-dev coinor-cbc nlohmann-json3-dev libcli11-dev libfmt-dev
   libtinyxml2-dev libgtest-dev libgmock-dev libbenchmark-dev python3 python3-matplotlib)
 if [ "${AGVROUTE_WITH_BROWSER:-1}" = 1 ]; then packages+=(chromium); fi
