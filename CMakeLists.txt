@@ -103,6 +103,15 @@ if(AGVROUTE_BUILD_TESTS)
     COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_reproducible.py $<TARGET_FILE:agvroute>
       ${CMAKE_SOURCE_DIR}/docs/results)
   set_tests_properties(experiment.committed_results_reproduce PROPERTIES TIMEOUT 900)
+  # Bad inputs (tests/bad_inputs/AREA/cases.tsv): each must be refused with exit 2, one line
+  # naming the file or flag, nothing written (tools/check_bad_inputs.py).
+  file(GLOB BAD_INPUT_AREAS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bad_inputs/*/cases.tsv)
+  foreach(cases ${BAD_INPUT_AREAS})
+    get_filename_component(area_dir ${cases} DIRECTORY)
+    get_filename_component(area ${area_dir} NAME)
+    add_test(NAME bad_inputs.${area}
+      COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_bad_inputs.py $<TARGET_FILE:agvroute> ${area_dir})
+  endforeach()
 endif()
 
 if(AGVROUTE_BUILD_BENCH)
