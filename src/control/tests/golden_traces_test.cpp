@@ -1,0 +1,82 @@
+// The controllers' behaviour, pinned: greedy, exact, sa-onehot and pibt on the default plant and
+// on the two-way warehouse, step for step. The hashes were recorded from the code before the
+// world/controller split (docs/architecture.md); a change of any AGV's position, task or event
+// in any step changes them. When a change of behaviour is intended, rerun with
+// AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and say why in the commit.
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "control/simulator.hpp"
+#include "control/pibt.hpp"
+#include "plant/plant.hpp"
+
+using namespace agvroute;
+
+namespace {
+
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t hash = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    hash ^= c;
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+struct Golden {
+  const char* plant;
+  const char* solver;
+  std::uint64_t hash;
+};
+
+Plant plant_named(const std::string& name) {
+  if (name == "default") return Plant::default_plant();
+  return Plant::load(std::string(AGVROUTE_SOURCE_DIR) + "/plants/" + name + ".json");
+}
+
+}  // namespace
+
+class GoldenTraces : public ::testing::TestWithParam<Golden> {};
+
+TEST_P(GoldenTraces, StepForStepAsRecorded) {
+  const Golden golden = GetParam();
+  const Plant plant = plant_named(golden.plant);
+  SolverOptions options;
+  options.reads = 20;
+  auto controller = make_controller(golden.solver, options);
+  SimulationConfig config;
+  config.agvs = 20;
+  config.iterations = 200;
+  config.seed = 3;
+  const SimulationResult result = simulate(plant, *controller, config);
+  const std::uint64_t hash = fnv1a(trace_json(result).dump());
+  if (std::getenv("AGVROUTE_PRINT_TRACE_HASHES"))
+    std::printf("{\"%s\", \"%s\", 0x%016llxull},  // %d tasks\n", golden.plant, golden.solver,
+                static_cast<unsigned long long>(hash), result.completed_tasks);
+  EXPECT_EQ(hash, golden.hash) << golden.plant << " " << golden.solver << ": " << result.completed_tasks << " tasks";
+  EXPECT_EQ(result.collisions, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
+                         ::testing::Values(
+                             Golden{"default", "greedy", 0xdf84c4fa2cbec170ull}  /* 284 tasks */,
+                             Golden{"default", "exact", 0x974fa6d522bec7baull}  /* 292 tasks */,
+                             Golden{"default", "sa-onehot", 0x39a3cdefa774ee29ull}  /* 289 tasks */,
+                             Golden{"default", "pibt", 0x450141ea150cd9d4ull}  /* 311 tasks */,
+                             Golden{"warehouse-two-way", "greedy", 0x9c773bd6f798bdbcull}  /* 182 tasks */,
+                             Golden{"warehouse-two-way", "exact", 0x7c53b94e4d2d8dc6ull}  /* 197 tasks */,
+                             Golden{"warehouse-two-way", "sa-onehot", 0xc28bee4858415f87ull}  /* 188 tasks */,
+                             Golden{"warehouse-two-way", "pibt", 0x051e6c7f5c5cc8b7ull}  /* 19 tasks */,
+                             Golden{"mixed", "greedy", 0xf18b1770090d34a2ull}  /* 181 tasks */,
+                             Golden{"mixed", "exact", 0x34c8c90fb92ff527ull}  /* 184 tasks */,
+                             Golden{"mixed", "sa-onehot", 0x8de8574879b3e892ull}  /* 176 tasks */,
+                             Golden{"mixed", "pibt", 0xe10543bd3f00f3a6ull}  /* 2 tasks */),
+                         [](const auto& info) {
+                           std::string name = std::string(info.param.plant) + "_" + info.param.solver;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
