@@ -47,8 +47,9 @@ endforeach()
 file(GLOB EMBEDDED_CPP ${EMBED_DIR}/*.cpp)
 
 # One library from the layers; each layer is a folder under src/ with its header(s).
-file(GLOB LIB_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/src/*/*.cpp)
+# A layer may have sub-folders of its own (src/control/policies/).
+file(GLOB_RECURSE LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+list(FILTER LIB_SOURCES EXCLUDE REGEX "/tests/")
 # src/testing/ holds helpers for the tests (random instances); it is not part of the library.
 list(FILTER LIB_SOURCES EXCLUDE REGEX "/src/testing/")
 add_library(agvroute_lib STATIC ${LIB_SOURCES} ${EMBEDDED_CPP})

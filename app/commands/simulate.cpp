@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "control/pibt.hpp"
+#include "control/controller.hpp"
 #include "control/simulator.hpp"
 #include "util/files.hpp"
 #include "util/progress.hpp"
@@ -27,13 +27,13 @@ void run_simulate(const SimulateFlags& flags) {
   config.start_nodes = flags.starts;
   if (!flags.tasks_file.empty()) config.tasks = load_tasks(flags.tasks_file, plant);
   if (!flags.dump_dir.empty()) config.dump_problems = flags.dump_dir;
-  auto solver = make_controller(flags.solver, flags.solver_options);
+  auto controller = make_controller(flags.solver, flags.solver_options);
   choose_start_nodes(plant, config);  // reject bad starts before anything runs
 
   SimulationResult result;
   {
     ProgressBar bar("simulate", config.iterations);
-    result = simulate(plant, *solver, config, [&](int done, int, int completed) {
+    result = simulate(plant, *controller, config, [&](int done, int, int completed) {
       bar.update(done, fmt::format("periods, {} tasks", completed));
     });
   }
@@ -89,13 +89,13 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--evasion-routes", flags->config.candidates.evasion_routes,
                   "deadlock-aware: give blocked or stalled AGVs routes that step aside or back up")
       ->capture_default_str();
-  cmd->add_option("--sidings", flags->config.candidates.sidings,
+  cmd->add_option("--sidings", flags->config.traffic.sidings,
                   "deadlock-aware: siding routes and the rule for who yields in a head-on meeting")
       ->capture_default_str();
-  cmd->add_option("--traffic-blocks", flags->config.candidates.traffic_blocks,
+  cmd->add_option("--traffic-blocks", flags->config.traffic.traffic_blocks,
                   "deadlock-aware: one-direction blocks on single-lane corridors, last-in-first-out dead ends")
       ->capture_default_str();
-  cmd->add_option("--dead-end-stack", flags->config.candidates.dead_end_stack,
+  cmd->add_option("--dead-end-stack", flags->config.traffic.dead_end_stack,
                   "deadlock-aware: a dead end takes a further AGV when all inside are deeper in than it must go "
                   "(false: one AGV at a time)")
       ->capture_default_str();

@@ -4,19 +4,15 @@
 #include <map>
 #include <numeric>
 
-#include "routing/candidates.hpp"
 
 namespace agvroute {
 
-std::vector<int> wait_for_graph(const Plant& plant, const DistanceTable& distances, const std::vector<int>& at,
-                                const std::vector<int>& goals, const std::vector<bool>& moved) {
-  std::vector<int> standing(plant.num_nodes(), -1);
-  for (std::size_t i = 0; i < at.size(); ++i) standing[at[i]] = static_cast<int>(i);
-  std::vector<int> waits_for(at.size(), -1);
-  for (std::size_t i = 0; i < at.size(); ++i) {
-    if (goals[i] < 0 || moved[i]) continue;
-    const int next = preferred_next(plant, distances, at[i], goals[i]);
-    if (next >= 0 && standing[next] >= 0) waits_for[i] = standing[next];
+std::vector<int> wait_for_graph(const FleetSnapshot& fleet, const std::vector<bool>& moved) {
+  std::vector<int> waits_for(fleet.size(), -1);
+  for (int i = 0; i < fleet.size(); ++i) {
+    if (fleet.agv(i).goal < 0 || moved[i]) continue;
+    const int next = fleet.preferred_next(i);
+    if (next >= 0 && fleet.standing(next) >= 0) waits_for[i] = fleet.standing(next);
   }
   return waits_for;
 }

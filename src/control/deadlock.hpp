@@ -1,5 +1,5 @@
 #pragma once
-// Deadlock detection for the controller (issue 6, docs/deadlocks.md).
+// Deadlock detection, a metric of the world (docs/deadlocks.md).
 //
 // Each period the controller builds a wait-for graph: AGV i waits for AGV j when i has a
 // task, did not move in the whole period, and the node it would take first towards its goal
@@ -14,14 +14,13 @@
 // *resolved* in the first period in which none of its AGVs is deadlocked any more.
 #include <vector>
 
-#include "plant/plant.hpp"
+#include "control/fleet_snapshot.hpp"
 
 namespace agvroute {
 
-// waits_for[i] = j, or -1. `at` are node indices at the end of the period, `goals` node
-// indices or -1 for AGVs without a task, `moved` whether each AGV moved in the period.
-std::vector<int> wait_for_graph(const Plant& plant, const DistanceTable& distances, const std::vector<int>& at,
-                                const std::vector<int>& goals, const std::vector<bool>& moved);
+// waits_for[i] = j, or -1. `fleet` is the fleet at the end of the period, `moved` whether
+// each AGV moved in the period.
+std::vector<int> wait_for_graph(const FleetSnapshot& fleet, const std::vector<bool>& moved);
 
 // Which AGVs are deadlocked this period (see above). `stall_periods` counts consecutive
 // periods each AGV has had a task and not moved (this one included).

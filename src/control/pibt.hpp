@@ -18,28 +18,33 @@
 // AGVs around a cycle are allowed by both. Roads are directed: an agent's choices are the
 // heads of its out-arcs.
 #include <cstdint>
-#include <memory>
 #include <string>
 #include <vector>
 
+#include "control/controller.hpp"
 #include "plant/plant.hpp"
-#include "solvers/solver.hpp"
 
 namespace agvroute {
 
-class Pibt {
+class PibtController final : public Controller {
  public:
-  Pibt(const Plant& plant, const DistanceTable& distances, int agvs, std::uint64_t seed);
+  std::string name() const override { return "pibt"; }
+  std::string objective() const override { return "pibt"; }
+  bool pursues_objective() const override { return false; }
+  void start(const Plant& plant, const DistanceTable& distances, const ControllerSetup& setup) override;
+  // One step: every AGV's next node.
+  PlannedMoves plan(const FleetSnapshot& fleet) override;
+
   // Next node of every agent. `at`: node indices; `goals`: station node indices, or -1 for
   // an agent without a task (it prefers to stay, but can be pushed away).
   std::vector<int> step(const std::vector<int>& at, const std::vector<int>& goals);
 
  private:
-  bool plan(int agent, int pusher);
+  bool plan_agent(int agent, int pusher);
 
-  const Plant& plant_;
-  const DistanceTable& distances_;
-  std::uint64_t seed_;
+  const Plant* plant_ = nullptr;
+  const DistanceTable* distances_ = nullptr;
+  std::uint64_t seed_ = 0;
   std::uint64_t steps_ = 0;
   std::vector<double> tie_breaker_;
   std::vector<long> elapsed_;
@@ -50,17 +55,5 @@ class Pibt {
   std::vector<int> next_, standing_now_, taken_next_;
   std::vector<std::uint64_t> node_tie_;
 };
-
-// The solver name `simulate` accepts for PIBT. PIBT plans on the plant step by step, not on a
-// RoutingProblem, so the simulator runs it itself; solve() on a problem refuses.
-class PibtSolver final : public Solver {
- public:
-  std::string name() const override { return "pibt"; }
-  SolveOutcome solve(const RoutingProblem& problem, std::uint64_t seed) override;
-};
-
-// make_solver plus the controllers that need the plant ("pibt"); the names for --solver.
-std::unique_ptr<Solver> make_controller(const std::string& name, const SolverOptions& options);
-std::vector<std::string> controller_names();
 
 }  // namespace agvroute

@@ -1,18 +1,11 @@
 #pragma once
-// The fleet simulator: every period it asks the controller's solver for one route per AGV,
-// refuses any plan that breaks a constraint (the greedy plan is executed instead and counted
-// as a fallback), moves the AGVs step by step, hands out tasks, and checks each executed
-// step independently (control/checker.hpp).
-//
-// Tasks are (pick-up, drop-off) station pairs. An AGV without a task takes the next one from
-// the shared list; at its pick-up it loads, at its drop-off the task is complete (no dwell).
+// The world: the fleet simulator. It owns the tasks and their dispatch (control/tasks.hpp),
+// the AGVs' motion, the independent step checker (control/checker.hpp), the metrics and the
+// trace. Every period it gives the controller (control/controller.hpp) a FleetSnapshot and
+// executes the moves it returns, step by step, until the period's H steps are done (a
+// controller may plan fewer steps at a time: PIBT plans one).
 //
 // Every period it also builds the wait-for graph and counts deadlocks (control/deadlock.hpp).
-// Under Objective::deadlock_aware (the default) it runs the traffic blocks and the yield rule
-// and feeds each AGV's stall count, priority rank and blocked flag into the problem
-// (routing/candidates.hpp); Objective::paper builds the paper's plain problem.
-// A PibtSolver (control/pibt.hpp) is run step by step on the plant
-// instead of through a RoutingProblem.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -22,25 +15,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "control/controller.hpp"
+#include "control/tasks.hpp"
 #include "plant/plant.hpp"
 #include "routing/candidates.hpp"
-#include "solvers/solver.hpp"
 
 namespace agvroute {
-
-struct Task {
-  int id = 0;
-  int pickup = 0, dropoff = 0;  // node ids
-};
-
-// Task file (JSON): {"tasks": [{"pickup": 3, "dropoff": 17}, ...]} or a bare list of such
-// objects; "id" is optional (defaults to the position in the list). Both must be stations.
-std::vector<Task> load_tasks(const std::filesystem::path& path, const Plant& plant);
 
 struct SimulationConfig {
   int agvs = 20;
   int iterations = 500;
-  CandidateOptions candidates;
+  CandidateOptions candidates;      // the controller's problem; candidates.horizon = steps per period
+  TrafficPolicyOptions traffic;     // the controller's traffic policies (deadlock-aware objective)
   std::uint64_t seed = 1;
   double speed_mps = 0.5;           // one 1 m arc per 1/speed seconds
   std::vector<int> start_nodes;     // node ids; empty = distinct nodes drawn from the seed
@@ -62,6 +48,7 @@ struct Event {
 
 struct SimulationResult {
   std::string solver;
+  std::string objective;  // the controller's: paper, deadlock-aware or pibt
   SimulationConfig config;
   int completed_tasks = 0;
   double working_rate = 0;
@@ -84,7 +71,7 @@ using ProgressCallback = std::function<void(int period_done, int periods, int co
 // Draws `count` distinct start nodes, or checks the given ones (InputError on bad input).
 std::vector<int> choose_start_nodes(const Plant& plant, const SimulationConfig& config);
 
-SimulationResult simulate(const Plant& plant, Solver& solver, const SimulationConfig& config,
+SimulationResult simulate(const Plant& plant, Controller& controller, const SimulationConfig& config,
                           const ProgressCallback& progress = {});
 
 // Every period's problem of a run under the greedy controller: the problems the experiments

@@ -85,7 +85,7 @@ void run_table(const TableConfig& config, const RunContext& context) {
     options.threads = 1;
     options.time_limit_s = config.exact_time_limit_s;
     options.submission = "whole";  // the paper's arms: the whole period's QUBO per anneal
-    auto solver = make_solver(job.solver, options);
+    auto controller = make_controller(job.solver, options);
     SimulationConfig sim;
     sim.agvs = config.agvs;
     sim.iterations = config.periods;
@@ -94,7 +94,7 @@ void run_table(const TableConfig& config, const RunContext& context) {
     sim.start_nodes = scenario.start_ids;
     sim.tasks = scenario.tasks;
     const auto start = std::chrono::steady_clock::now();
-    const SimulationResult result = simulate(plant, *solver, sim, [&](int, int, int) { tick(1); });
+    const SimulationResult result = simulate(plant, *controller, sim, [&](int, int, int) { tick(1); });
     double size_sum = 0, solve_sum = 0;
     int size_max = 0;
     for (int size : result.problem_sizes) size_sum += size, size_max = std::max(size_max, size);
@@ -155,7 +155,7 @@ std::string problem_set_settings(const ProblemSetConfig& p) {
 void run_tts(const TtsConfig& config, const RunContext& context) {
   check_positive(config.sqa_reads, "--reads");
   check_positive(config.sa_reads, "--reads");
-  auto reads_of = [&](const std::string& solver) { return solver.starts_with("sqa") ? config.sqa_reads : config.sa_reads; };
+  auto reads_of = [&](const std::string& solver) { return solver_info(solver).sampler == SamplerKind::sqa ? config.sqa_reads : config.sa_reads; };
   run_problem_experiment("tts", config.problems, config.solvers, reads_of, config.exact_time_limit_s, context,
                          fmt::format("{} sqa_reads={} sa_reads={} exact_time_limit_s={} solvers={}",
                                      problem_set_settings(config.problems), config.sqa_reads, config.sa_reads,

@@ -240,8 +240,7 @@ LinearModel milp_model(const RoutingProblem& problem) {
   }
   int row_number = 0;
   for (const auto& claim : problem.claim_rows) {
-    bool two_agvs = false;
-    for (int v : claim) two_agvs |= problem.agv_of[v] != problem.agv_of[claim.front()];
+    const bool two_agvs = problem.spans_agvs(claim);
     if (!two_agvs) continue;  // implied by the AGV's one-route row, as in to_lp
     LinearRow row{fmt::format("claim_{}", row_number++), {}, 'L', 1};
     for (int v : claim) row.terms.emplace_back(v, 1);

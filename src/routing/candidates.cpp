@@ -10,59 +10,48 @@ namespace agvroute {
 
 namespace {
 
-// Shortest path (node indices) from `from` to `goal` under per-arc weights 1 + extra[arc].
-std::vector<int> shortest_path(const Plant& plant, int from, int goal, const std::vector<int>& extra) {
-  const int n = plant.num_nodes();
-  std::vector<long> dist(n, std::numeric_limits<long>::max());
-  std::vector<int> via(n, -1);
+constexpr long kUnreached = std::numeric_limits<long>::max();
+
+// Dijkstra from `source` over arcs of weight 1 + extra[arc]: forwards along out-arcs, or
+// backwards along in-arcs (then dist is the distance *to* source). Stops once `stop_at` is
+// settled. Ties: first found wins, neighbours in arc order.
+struct Search {
+  std::vector<long> dist;
+  std::vector<int> via;  // arc that reached each node, -1 for the source and unreached nodes
+};
+Search dijkstra(const Plant& plant, int source, bool forward, const std::vector<long>& extra, int stop_at = -1) {
+  Search search{std::vector<long>(plant.num_nodes(), kUnreached), std::vector<int>(plant.num_nodes(), -1)};
   using Item = std::pair<long, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  dist[from] = 0;
-  queue.push({0, from});
+  search.dist[source] = 0;
+  queue.push({0, source});
   while (!queue.empty()) {
     auto [d, v] = queue.top();
     queue.pop();
-    if (d != dist[v]) continue;
-    if (v == goal) break;
-    for (int a : plant.out_arcs(v)) {
-      const int w = plant.arc(a).to;
+    if (d != search.dist[v]) continue;
+    if (v == stop_at) break;
+    for (int a : forward ? plant.out_arcs(v) : plant.in_arcs(v)) {
+      const int w = forward ? plant.arc(a).to : plant.arc(a).from;
       const long nd = d + 1 + extra[a];
-      if (nd < dist[w]) {
-        dist[w] = nd;
-        via[w] = a;
+      if (nd < search.dist[w]) {
+        search.dist[w] = nd;
+        search.via[w] = a;
         queue.push({nd, w});
       }
     }
   }
+  return search;
+}
+
+// Shortest path (node indices) from `from` to `goal` under per-arc weights 1 + extra[arc].
+std::vector<int> shortest_path(const Plant& plant, int from, int goal, const std::vector<long>& extra) {
+  const Search search = dijkstra(plant, from, true, extra, goal);
   std::vector<int> path;
-  if (dist[goal] == std::numeric_limits<long>::max()) return path;
-  for (int v = goal; v != from; v = plant.arc(via[v]).from) path.push_back(v);
+  if (search.dist[goal] == kUnreached) return path;
+  for (int v = goal; v != from; v = plant.arc(search.via[v]).from) path.push_back(v);
   path.push_back(from);
   std::reverse(path.begin(), path.end());
   return path;
-}
-
-// Distance from every node to `goal` when arc a costs 1 + extra[a].
-std::vector<long> distances_with_extra_cost(const Plant& plant, int goal, const std::vector<long>& extra) {
-  std::vector<long> dist(plant.num_nodes(), std::numeric_limits<long>::max());
-  using Item = std::pair<long, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  dist[goal] = 0;
-  queue.push({0, goal});
-  while (!queue.empty()) {
-    auto [d, v] = queue.top();
-    queue.pop();
-    if (d != dist[v]) continue;
-    for (int a : plant.in_arcs(v)) {
-      const int u = plant.arc(a).from;
-      const long nd = d + 1 + extra[a];
-      if (nd < dist[u]) {
-        dist[u] = nd;
-        queue.push({nd, u});
-      }
-    }
-  }
-  return dist;
 }
 
 // Arcs (either way) from each node to the nearest node on a two-way road; -1 if none.
@@ -97,10 +86,10 @@ CandidateRoute make_route(const Plant& plant, std::vector<int> nodes, int horizo
   route.cost = cost;
   for (int t = 1; t <= horizon; ++t) {
     const int at = nodes[std::min(t, length)];
-    route.claims.push_back(static_cast<std::int64_t>(node_resource(at)) * horizon + t - 1);
+    route.claims.push_back(claim_key(node_resource(at), t, horizon));
     if (t <= length) {
       const int arc = plant.arc_between(nodes[t - 1], nodes[t]);
-      route.claims.push_back(static_cast<std::int64_t>(segment_resource(plant, plant.arc(arc).segment)) * horizon + t - 1);
+      route.claims.push_back(claim_key(segment_resource(plant, plant.arc(arc).segment), t, horizon));
     }
   }
   for (int& v : nodes) v = plant.node(v).id;
@@ -180,113 +169,158 @@ int preferred_next(const Plant& plant, const DistanceTable& distances, int node,
 
 double route_weight(const AgvPlanState& agv, const CandidateOptions& options) {
   if (options.objective == Objective::paper) return 1;
-  if (agv.yielding && options.sidings) return options.yield_weight;
+  if (agv.restrictions.give_way) return options.yield_weight;
   return 1 + options.aging * std::min(agv.stall_periods, options.aging_cap) + options.priority * agv.rank;
 }
+
+std::vector<int> preferred_path(const Plant& plant, const DistanceTable& distances, int node, int goal) {
+  std::vector<int> path{node};
+  if (goal < 0) return path;
+  for (int v = node; v != goal && static_cast<int>(path.size()) <= plant.num_nodes();) {
+    v = preferred_next(plant, distances, v, goal);
+    if (v < 0) break;
+    path.push_back(v);
+  }
+  return path;
+}
+
+std::vector<long> distances_to(const Plant& plant, int goal, const std::vector<long>& extra) {
+  return dijkstra(plant, goal, false, extra).dist;
+}
+
+namespace {
+
+bool contains(const std::vector<int>& values, int value) {
+  return std::find(values.begin(), values.end(), value) != values.end();
+}
+
+// One AGV's candidate routes under construction: distinct prefixes of the paths offered,
+// stay put first, each cut before a closed arc and never ending on a no-stop node.
+class PrefixSet {
+ public:
+  PrefixSet(const Plant& plant, const AgvPlanState& agv, const std::vector<bool>& closed, bool restricted, bool aware)
+      : plant_(plant), agv_(agv), closed_(closed), restricted_(restricted), aware_(aware),
+        prefixes_{{agv.node}}, seen_{{agv.node}} {}
+  void add(std::vector<int> path) {
+    for (std::size_t s = 0; restricted_ && s + 1 < path.size(); ++s)
+      if (closed_[plant_.arc_between(path[s], path[s + 1])]) {
+        path.resize(s + 1);
+        break;
+      }
+    for (std::size_t len = 2; len <= path.size(); ++len) {
+      std::vector<int> prefix(path.begin(), path.begin() + len);
+      if (aware_ && contains(agv_.restrictions.no_stop, prefix.back())) continue;
+      if (seen_.insert(prefix).second) prefixes_.push_back(std::move(prefix));
+    }
+  }
+  std::vector<std::vector<int>>& prefixes() { return prefixes_; }
+
+ private:
+  const Plant& plant_;
+  const AgvPlanState& agv_;
+  const std::vector<bool>& closed_;
+  bool restricted_, aware_;
+  std::vector<std::vector<int>> prefixes_;
+  std::set<std::vector<int>> seen_;
+};
+
+// Route 1 is a shortest path to the goal; each further one a shortest path after the first H
+// arcs of those found so far had their weight raised by `penalty`. Closed arcs are taken only
+// where there is no way round (and the route is then cut before them).
+void add_goal_routes(const Plant& plant, const AgvPlanState& agv, const CandidateOptions& options,
+                     const std::vector<bool>& closed, bool restricted, bool aware, PrefixSet& routes) {
+  if (agv.goal < 0 || agv.goal == agv.node) return;
+  const int penalty = options.overlap_penalty > 0 ? options.overlap_penalty : 2 * options.horizon;
+  std::vector<long> extra(plant.num_arcs(), 0);
+  for (int a = 0; restricted && a < plant.num_arcs(); ++a)
+    if (closed[a]) extra[a] = 1 << 20;
+  for (int k = 0; k < options.candidates; ++k) {
+    std::vector<int> path = shortest_path(plant, agv.node, agv.goal, extra);
+    if (path.size() < 2) break;
+    if (static_cast<int>(path.size()) > options.horizon + 1) path.resize(options.horizon + 1);
+    if (aware && agv.restrictions.give_way) {  // stop short of the path to keep clear
+      auto onto = std::find_if(path.begin() + 1, path.end(),
+                               [&](int v) { return contains(agv.restrictions.keep_clear, v); });
+      path.erase(onto, path.end());
+      if (path.size() < 2) continue;
+    }
+    for (std::size_t s = 0; s + 1 < path.size(); ++s) extra[plant.arc_between(path[s], path[s + 1])] += penalty;
+    routes.add(path);
+  }
+}
+
+// The group's costs: weight * d* (with the closed arcs priced in), idle AGVs pay per arc moved;
+// then what the restrictions add.
+std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable& distances, const AgvPlanState& agv,
+                                         const CandidateOptions& options, const std::vector<long>& surcharge,
+                                         bool restricted, bool aware, std::vector<std::vector<int>>& prefixes) {
+  std::vector<long> constrained;
+  if (restricted && agv.goal >= 0) constrained = distances_to(plant, agv.goal, surcharge);
+  auto remaining = [&](int end) -> double {
+    if (agv.goal < 0) return 0;
+    return (constrained.empty() ? distances.to_station(end, agv.goal) : constrained[end]) + agv.after_goal;
+  };
+  const double weight = route_weight(agv, options);
+  const RouteRestrictions& r = agv.restrictions;
+  std::vector<CandidateRoute> group;
+  for (auto& prefix : prefixes) {
+    const int length = static_cast<int>(prefix.size()) - 1;
+    const bool ends_on_keep_clear = contains(r.keep_clear, prefix.back());
+    const double cost = agv.goal < 0 ? (aware ? options.idle_move_cost : 0.0) * length : weight * remaining(prefix.back());
+    group.push_back(make_route(plant, std::move(prefix), options.horizon, cost));
+    // Giving way: ending on the path to keep clear costs extra, so the AGV clears it even
+    // where its d* cannot tell a siding from waiting (both wait for the same block).
+    if (aware && r.give_way && ends_on_keep_clear) group.back().cost += options.in_the_way_cost;
+  }
+  // Standing on a no-stop node (a block's exit) plugs it: waiting there costs more than any way round.
+  if (aware && contains(r.no_stop, agv.node)) group[0].cost += std::max(weight, 1.0) * plant.num_nodes();
+  if (restricted) {  // same choice, smaller numbers (QUBO penalties grow with costs)
+    double lowest = group[0].cost;
+    for (const CandidateRoute& route : group) lowest = std::min(lowest, route.cost);
+    for (CandidateRoute& route : group) route.cost -= lowest;
+  }
+  return group;
+}
+
+}  // namespace
 
 RoutingProblem build_problem(const Plant& plant, const DistanceTable& distances,
                              const std::vector<AgvPlanState>& fleet, const CandidateOptions& options) {
   RoutingProblem problem;
   problem.horizon = options.horizon;
-  const int penalty = options.overlap_penalty > 0 ? options.overlap_penalty : 2 * options.horizon;
   const bool aware = options.objective == Objective::deadlock_aware;
   std::vector<bool> occupied(plant.num_nodes(), false);
   for (const AgvPlanState& agv : fleet) occupied[agv.node] = true;
-  std::vector<int> extra(plant.num_arcs(), 0);
-  const long closed_arc_cost = options.closed_arc_cost > 0 ? options.closed_arc_cost : 2 * options.horizon;
   const std::vector<int> to_two_way = aware ? arcs_to_two_way_roads(plant) : std::vector<int>();
   std::vector<bool> closed(plant.num_arcs(), false);
-  std::vector<long> arc_extra(plant.num_arcs(), 0);
+  std::vector<long> surcharge(plant.num_arcs(), 0);
   for (std::size_t i = 0; i < fleet.size(); ++i) {
     const AgvPlanState& agv = fleet[i];
+    const RouteRestrictions& r = agv.restrictions;
     problem.agv_ids.push_back(static_cast<int>(i));
-    const bool blocks = aware && (!agv.closed_arcs.empty() || !agv.no_return_arcs.empty());
+    const bool restricted = aware && !r.closed_arcs.empty();
     std::fill(closed.begin(), closed.end(), false);
-    std::fill(arc_extra.begin(), arc_extra.end(), 0);
-    if (blocks) {
-      for (int a : agv.closed_arcs) {
-        closed[a] = true;
-        arc_extra[a] = closed_arc_cost;
-      }
-      for (int a : agv.no_return_arcs) {
-        closed[a] = true;
-        arc_extra[a] = plant.num_nodes();
-      }
+    std::fill(surcharge.begin(), surcharge.end(), 0);
+    for (const auto& c : restricted ? r.closed_arcs : std::vector<RouteRestrictions::ClosedArc>{}) {
+      closed[c.arc] = true;
+      surcharge[c.arc] = std::max(surcharge[c.arc], c.surcharge);
     }
-    std::vector<std::vector<int>> prefixes{{agv.node}};  // stay put comes first
-    std::set<std::vector<int>> seen{{agv.node}};
-    auto add_prefixes = [&](std::vector<int> path) {
-      for (std::size_t s = 0; blocks && s + 1 < path.size(); ++s)
-        if (closed[plant.arc_between(path[s], path[s + 1])]) {
-          path.resize(s + 1);
-          break;
-        }
-      for (std::size_t len = 2; len <= path.size(); ++len) {
-        std::vector<int> prefix(path.begin(), path.begin() + len);
-        if (aware && std::find(agv.no_stop.begin(), agv.no_stop.end(), prefix.back()) != agv.no_stop.end()) continue;
-        if (seen.insert(prefix).second) prefixes.push_back(std::move(prefix));
-      }
-    };
-    if (agv.goal >= 0 && agv.goal != agv.node) {
-      std::fill(extra.begin(), extra.end(), 0);
-      for (int a = 0; blocks && a < plant.num_arcs(); ++a)
-        if (closed[a]) extra[a] = 1 << 20;  // taken only where there is no way round (and then cut)
-      for (int k = 0; k < options.candidates; ++k) {
-        std::vector<int> path = shortest_path(plant, agv.node, agv.goal, extra);
-        if (path.size() < 2) break;
-        if (static_cast<int>(path.size()) > options.horizon + 1) path.resize(options.horizon + 1);
-        if (aware && agv.yielding) {  // stop short of the path the pusher needs
-          auto onto = std::find_if(path.begin() + 1, path.end(), [&](int v) {
-            return std::find(agv.keep_clear.begin(), agv.keep_clear.end(), v) != agv.keep_clear.end();
-          });
-          path.erase(onto, path.end());
-          if (path.size() < 2) continue;
-        }
-        for (std::size_t s = 0; s + 1 < path.size(); ++s) extra[plant.arc_between(path[s], path[s + 1])] += penalty;
-        add_prefixes(path);
-      }
-    }
+    PrefixSet routes(plant, agv, closed, restricted, aware);
+    add_goal_routes(plant, agv, options, closed, restricted, aware, routes);
     // Evasion and siding routes only where roads are two-way: on one-way roads nobody meets
     // head-on, and there the extra routes only cost tasks (docs/deadlocks.md).
     const bool near_two_way = aware && to_two_way[agv.node] >= 0 && to_two_way[agv.node] <= options.horizon;
-    if (near_two_way && options.sidings && !agv.keep_clear.empty()) {
-      std::vector<int> siding = siding_path(plant, agv.node, agv.pusher_node, agv.keep_clear, 4 * options.horizon);
+    if (near_two_way && !r.keep_clear.empty()) {
+      std::vector<int> siding =
+          siding_path(plant, agv.node, r.pusher_node, r.keep_clear, siding_search_arcs(options.horizon));
       if (static_cast<int>(siding.size()) > options.horizon + 1) siding.resize(options.horizon + 1);
-      if (siding.size() >= 2) add_prefixes(siding);
+      if (siding.size() >= 2) routes.add(siding);
     }
     const bool needs_a_way_out = agv.goal >= 0 ? agv.blocked || agv.stall_periods > 0 : agv.in_the_way;
     if (near_two_way && options.evasion_routes && needs_a_way_out)
-      for (const auto& path : evasion_paths(plant, distances, agv, occupied, options.horizon)) add_prefixes(path);
-    // d*: from the table, or with the blocks' closed arcs priced in.
-    std::vector<long> constrained;
-    if (blocks && agv.goal >= 0) constrained = distances_with_extra_cost(plant, agv.goal, arc_extra);
-    auto remaining = [&](int end) -> double {
-      if (agv.goal < 0) return 0;
-      return (constrained.empty() ? distances.to_station(end, agv.goal) : constrained[end]) + agv.after_goal;
-    };
-    const double weight = route_weight(agv, options);
-    std::vector<CandidateRoute> group;
-    for (auto& prefix : prefixes) {
-      const int length = static_cast<int>(prefix.size()) - 1;
-      const double cost = agv.goal < 0 ? (aware ? options.idle_move_cost : 0.0) * length : weight * remaining(prefix.back());
-      group.push_back(make_route(plant, std::move(prefix), options.horizon, cost));
-    }
-    // A yielder pays for ending on the path of the AGV it yields to, so it clears the way
-    // even where its d* cannot tell a siding from waiting (both wait for the same block).
-    if (aware && agv.yielding)
-      for (CandidateRoute& route : group)
-        if (std::find(agv.keep_clear.begin(), agv.keep_clear.end(), plant.index_of(route.nodes.back())) !=
-            agv.keep_clear.end())
-          route.cost += options.in_the_way_cost;
-    // Standing on a block's exit plugs it: waiting there costs more than any way round.
-    if (aware && std::find(agv.no_stop.begin(), agv.no_stop.end(), agv.node) != agv.no_stop.end())
-      group[0].cost += std::max(weight, 1.0) * plant.num_nodes();
-    if (blocks) {  // same choice, smaller numbers (QUBO penalties grow with costs)
-      double lowest = group[0].cost;
-      for (const CandidateRoute& route : group) lowest = std::min(lowest, route.cost);
-      for (CandidateRoute& route : group) route.cost -= lowest;
-    }
-    problem.routes.push_back(std::move(group));
+      for (const auto& path : evasion_paths(plant, distances, agv, occupied, options.horizon)) routes.add(path);
+    problem.routes.push_back(
+        priced_group(plant, distances, agv, options, surcharge, restricted, aware, routes.prefixes()));
   }
   problem.finalize();
   return problem;

@@ -16,27 +16,28 @@
 // Objective::deadlock_aware (the default, docs/deadlocks.md) adds what the paper lacks on
 // two-way roads, all inside the problem so that every solver sees it. On a plant without
 // two-way roads it builds the paper's problem (idle AGVs aside: they pay to wander):
-//   - traffic blocks (AgvPlanState::closed_arcs, no_return_arcs, no_stop; set by
-//     control/traffic_blocks.hpp): single-lane corridors are one-direction blocks, dead ends
-//     are filled and emptied last in, first out. Routes never take a closed arc, and d* is measured with the closed arcs
-//     priced in, so an AGV whose way back is closed goes on and round;
+//   - route restrictions (routing/route_restrictions.hpp), set by the controller's traffic
+//     policies: routes never take a closed arc, and d* is measured with the closed arcs
+//     priced in, so an AGV whose way back is closed goes on and round; routes never end on a
+//     no-stop node;
 //   - evasion routes: an AGV within H arcs of a two-way road that is blocked (its preferred
 //     next node is occupied) or has stalled also gets routes that leave by its other arcs
 //     and keep going away for up to H arcs, with their honest, higher d*;
-//   - sidings and yielding (AgvPlanState::keep_clear): an AGV another one wants to pass
-//     gets a route to the nearest node off the other's path; the one chosen to yield in a
-//     head-on meeting (whoever has the nearer siding, control/yielding.hpp) also has its
-//     goal routes cut where they would run onto the other's path, and weight yield_weight;
-//   - optional weights (off by default: they measured no better with the blocks):
+//   - sidings: an AGV with a path to keep clear gets a route to the nearest node off it; one
+//     that gives way also has its goal routes cut where they would run onto that path, pays
+//     for ending on it, and has weight yield_weight;
+//   - optional weights (off by default: they measured no better with the policies):
 //     cost = w_i * d*, w_i = 1 + aging * min(stall_i, aging_cap) + priority * rank_i.
 //     Weights are > 0, so costs stay >= 0 (routing/qubo.hpp).
 #include <vector>
 
 #include "plant/plant.hpp"
 #include "routing/problem.hpp"
+#include "routing/route_restrictions.hpp"
 
 namespace agvroute {
 
+// What the problem builder needs to know of one AGV (node indices).
 struct AgvPlanState {
   int node = 0;         // current node index
   int goal = -1;        // node index of the current goal, or -1 when idle
@@ -47,21 +48,7 @@ struct AgvPlanState {
   double rank = 0;        // priority in [0, 1), higher yields less
   bool blocked = false;   // its preferred next node is occupied by another AGV
   bool in_the_way = false;  // idle, and another AGV's preferred next node is its node
-  // Set when another AGV (the pusher, standing at `pusher_node`) wants this AGV's node:
-  // the pusher's shortest path to its goal. A siding route (the nearest node off that path,
-  // not through the pusher) is offered; a `yielding` AGV also loses the parts of its goal
-  // routes that run onto that path, so every solver lets the pusher through.
-  std::vector<int> keep_clear;
-  int pusher_node = -1;
-  bool yielding = false;
-  // Set by the traffic blocks (control/traffic_blocks.hpp). Routes never take closed or
-  // no-return arcs (they are cut before them) and never end on a no_stop node (a block's
-  // exit). In d*, a closed arc (shut for now, it opens when its block turns) costs
-  // `closed_arc_cost` extra, the expected wait; a no-return arc (back against the flow of
-  // the corridor the AGV is in) costs more than any way round, so going on is progress.
-  std::vector<int> closed_arcs;
-  std::vector<int> no_return_arcs;
-  std::vector<int> no_stop;
+  RouteRestrictions restrictions;
 };
 
 enum class Objective { paper, deadlock_aware };
@@ -77,13 +64,13 @@ struct CandidateOptions {
   int aging_cap = 8;        // stalled periods counted at most
   double priority = 0;      // weight spread of the priority order
   double idle_move_cost = 0.5;  // per arc, for an idle AGV stepping out of the way
-  bool sidings = true;          // siding routes and the yielding rule
-  double yield_weight = 0.05;   // w_i of a yielding AGV: any progress of the other outweighs its detour
-  double in_the_way_cost = 1;   // added to a yielding AGV's routes that end on the other's path
-  bool traffic_blocks = true;   // same-direction blocks and last-in-first-out dead ends on single-lane corridors
-  bool dead_end_stack = true;   // a dead end takes AGVs last in, first out (false: one at a time)
-  int closed_arc_cost = 0;      // extra d* of a closed arc; 0 = automatic: 2 * horizon
+  double yield_weight = 0.05;   // w_i of an AGV that gives way: any progress of the other outweighs its detour
+  double in_the_way_cost = 1;   // added to a giving-way AGV's routes that end on the path to keep clear
 };
+
+// How far a siding is looked for: 4 periods' worth of arcs. The yield rule compares siding
+// distances with the same reach as the routes offered.
+inline int siding_search_arcs(int horizon) { return 4 * horizon; }
 
 RoutingProblem build_problem(const Plant& plant, const DistanceTable& distances,
                              const std::vector<AgvPlanState>& fleet, const CandidateOptions& options);
@@ -103,5 +90,11 @@ int preferred_next(const Plant& plant, const DistanceTable& distances, int node,
 // Resource numbering used by build_problem: nodes first, then physical segments.
 inline int node_resource(int node) { return node; }
 inline int segment_resource(const Plant& plant, int segment) { return plant.num_nodes() + segment; }
+
+// The path an AGV at `node` heading for `goal` takes by preferred_next, `node` included.
+std::vector<int> preferred_path(const Plant& plant, const DistanceTable& distances, int node, int goal);
+
+// Distance from every node to `goal` when arc a costs 1 + extra[a] (a reverse Dijkstra).
+std::vector<long> distances_to(const Plant& plant, int goal, const std::vector<long>& extra);
 
 }  // namespace agvroute

@@ -52,7 +52,7 @@ nlohmann::json RoutingProblem::to_json() const {
     for (const CandidateRoute& route : routes[i]) {
       nlohmann::json claims = nlohmann::json::array();
       for (std::int64_t key : route.claims)
-        claims.push_back({key / horizon, key % horizon + 1});
+        claims.push_back({claim_resource(key, horizon), claim_step(key, horizon)});
       group.push_back({{"nodes", route.nodes}, {"cost", route.cost}, {"claims", claims}});
     }
     agvs.push_back({{"id", agv_ids[i]}, {"routes", group}});
@@ -93,7 +93,7 @@ RoutingProblem RoutingProblem::from_json(const nlohmann::json& doc, const std::s
           if (resource < 0 || step < 1 || step > problem.horizon)
             fail_input(route_where, fmt::format("claim [{}, {}] is outside resources >= 0 and steps 1..{}",
                                                 resource, step, problem.horizon));
-          route.claims.push_back(resource * problem.horizon + step - 1);
+          route.claims.push_back(claim_key(resource, step, problem.horizon));
         }
       } catch (const nlohmann::json::exception&) {
         fail_input(route_where, "malformed route");
@@ -180,8 +180,7 @@ std::string to_lp(const RoutingProblem& problem) {
   }
   int row_number = 0;
   for (const auto& row : problem.claim_rows) {
-    bool two_agvs = false;
-    for (int v : row) two_agvs |= problem.agv_of[v] != problem.agv_of[row.front()];
+    const bool two_agvs = problem.spans_agvs(row);
     if (!two_agvs) continue;  // implied by the AGV's one-route row
     out << " claim_" << row_number++ << ":";
     for (int v : row) out << " + " << name(v);

@@ -17,12 +17,17 @@
 
 namespace agvroute {
 
+// A claim key: (resource, step) packed into one sortable integer, step in 1..horizon.
+inline std::int64_t claim_key(std::int64_t resource, int step, int horizon) { return resource * horizon + step - 1; }
+inline std::int64_t claim_resource(std::int64_t key, int horizon) { return key / horizon; }
+inline int claim_step(std::int64_t key, int horizon) { return static_cast<int>(key % horizon) + 1; }
+
 // A route of one AGV: the node ids it visits (start included) and the (resource, step) keys
 // it claims. Resources are numbered by the problem builder; solvers only compare them.
 struct CandidateRoute {
   std::vector<int> nodes;
   double cost = 0;                   // remaining distance d* at the route's end
-  std::vector<std::int64_t> claims;  // sorted (resource * horizon + step - 1) keys
+  std::vector<std::int64_t> claims;  // sorted claim_key()s
 };
 
 struct RoutingProblem {
@@ -48,6 +53,13 @@ struct RoutingProblem {
   int num_agvs() const { return static_cast<int>(routes.size()); }
   int num_vars() const { return static_cast<int>(cost.size()); }
   int group_size(int agv) const { return group_begin[agv + 1] - group_begin[agv]; }
+  // Whether a claim row holds variables of two or more AGVs; a row of one AGV's routes only
+  // is implied by its one-route constraint.
+  bool spans_agvs(const std::vector<int>& row) const {
+    for (int v : row)
+      if (agv_of[v] != agv_of[row.front()]) return true;
+    return false;
+  }
 
   // Instance file (JSON), the format of `--dump-problems` and `agvroute solve`:
   //   {"format": "agvroute-problem/1", "horizon": 3,

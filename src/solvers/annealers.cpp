@@ -21,12 +21,6 @@ constexpr int kOnehotSweeps = 100;
 constexpr double kSqaSweepsPerUs = 5;
 constexpr int kSqaTrotterSlices = 16;
 
-const std::vector<std::string>& names() {
-  static const std::vector<std::string> list = {"sa", "sa-reverse", "sa-onehot", "sa-onehot-reverse",
-                                                "sqa-forward", "sqa-reverse"};
-  return list;
-}
-
 void fill_common(SamplerRequest& request, const SolverOptions& options, std::uint64_t seed,
                  const std::optional<std::vector<std::uint8_t>>& initial) {
   request.num_reads = options.reads;
@@ -69,11 +63,11 @@ class AnnealingSolver final : public Solver {
   AnnealerSubmission submission_;
 };
 
-// The sampler a name selects, on any QUBO of `problem` (the whole one or a component).
-SampleSet sample_with(const std::string& name, const RoutingProblem& problem, const Qubo& qubo,
+// The sampler a solver uses, on any QUBO of `problem` (the whole one or a component).
+SampleSet sample_with(SamplerKind sampler, const RoutingProblem& problem, const Qubo& qubo,
                       const SolverOptions& options, std::uint64_t seed,
                       const std::optional<std::vector<std::uint8_t>>& initial) {
-  if (name.starts_with("sqa")) {
+  if (sampler == SamplerKind::sqa) {
     SqaRequest request;
     fill_common(request, options, seed, initial);
     request.sweeps_per_us = options.sweeps_per_us > 0 ? options.sweeps_per_us : kSqaSweepsPerUs;
@@ -81,7 +75,7 @@ SampleSet sample_with(const std::string& name, const RoutingProblem& problem, co
     request.temperature_mk = options.temperature_mk;
     return sample_sqa(qubo, request);
   }
-  if (name.starts_with("sa-onehot")) {
+  if (sampler == SamplerKind::sa_onehot) {
     OnehotRequest request;
     fill_common(request, options, seed, initial);
     request.sweeps = options.sweeps > 0 ? options.sweeps : kOnehotSweeps;
@@ -95,17 +89,23 @@ SampleSet sample_with(const std::string& name, const RoutingProblem& problem, co
 
 }  // namespace
 
-std::vector<std::string> annealer_names() { return names(); }
-
-bool is_annealer(const std::string& name) {
-  return std::find(names().begin(), names().end(), name) != names().end();
+std::vector<std::string> annealer_names() {
+  std::vector<std::string> names;
+  for (const SolverInfo& info : solver_registry())
+    if (info.kind == SolverKind::annealer) names.push_back(info.name);
+  return names;
 }
 
-bool is_reverse_annealer(const std::string& name) { return name.ends_with("-reverse"); }
+bool is_annealer(const std::string& name) {
+  const auto names = annealer_names();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+bool is_reverse_annealer(const std::string& name) { return is_annealer(name) && solver_info(name).reverse; }
 
 AnnealerSubmission default_submission(const std::string& name) {
   AnnealerSubmission submission;
-  submission.by_components = name == "sqa-reverse";
+  submission.by_components = is_annealer(name) && solver_info(name).by_components;
   return submission;
 }
 
@@ -132,8 +132,9 @@ std::string describe(const AnnealerSubmission& s) {
 AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem, const SolverOptions& options,
                          std::uint64_t seed, const AnnealerSubmission& submission) {
   if (!is_annealer(name)) fail_input("--solver", "\"" + name + "\" is not an annealing sampler");
+  const SolverInfo& info = solver_info(name);
   AnnealerRun run;
-  if (is_reverse_annealer(name)) run.initial_state = to_variables(problem, greedy_plan(problem));
+  if (info.reverse) run.initial_state = to_variables(problem, greedy_plan(problem));
   const Qubo qubo = build_qubo(problem);
   if (submission.by_components) {
     if (!options.reinitialize_state)
@@ -145,7 +146,7 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
             std::uint64_t part_seed, int threads) {
           SolverOptions component_options = options;
           component_options.threads = threads;
-          SampleSet set = sample_with(name, component.problem, part, component_options, part_seed, start);
+          SampleSet set = sample_with(info.sampler, component.problem, part, component_options, part_seed, start);
           if (submission.polish) polish_sample_set(component.problem, part, set);
           return set;
         },
@@ -153,7 +154,7 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
     run.samples = std::move(sampling.samples);
     run.plan = std::move(sampling.best);
   } else {
-    run.samples = sample_with(name, problem, qubo, options, seed, run.initial_state);
+    run.samples = sample_with(info.sampler, problem, qubo, options, seed, run.initial_state);
     if (submission.polish) polish_sample_set(problem, qubo, run.samples);
     run.plan = run.samples.sample(run.samples.lowest());
   }
@@ -162,10 +163,9 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
   return run;
 }
 
-std::unique_ptr<Solver> make_annealer(const std::string& name, const SolverOptions& options,
-                                      const AnnealerSubmission& submission) {
-  if (!is_annealer(name)) fail_input("--solver", "\"" + name + "\" is not an annealing sampler");
-  return std::make_unique<AnnealingSolver>(name, options, submission);
+std::unique_ptr<Solver> make_annealer(const SolverInfo& info, const SolverOptions& options) {
+  if (info.kind != SolverKind::annealer) fail_input("--solver", "\"" + info.name + "\" is not an annealing sampler");
+  return std::make_unique<AnnealingSolver>(info.name, options, submission_for(info.name, options));
 }
 
 }  // namespace agvroute

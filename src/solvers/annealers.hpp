@@ -45,7 +45,7 @@ struct AnnealerSubmission {
   // Post-processing, not emulation: every read gets a one-hot descent (samplers/polish.hpp).
   bool polish = false;
 };
-// sqa-reverse: by components; every other annealer: the whole problem.
+// By components where the registry says so (sqa-reverse), else the whole problem.
 AnnealerSubmission default_submission(const std::string& name);
 // The default, overridden by options.submission and options.postprocess; InputError on a bad one.
 AnnealerSubmission submission_for(const std::string& name, const SolverOptions& options);
@@ -62,10 +62,7 @@ inline AnnealerRun run_annealer(const std::string& name, const RoutingProblem& p
                                 std::uint64_t seed) {
   return run_annealer(name, problem, options, seed, submission_for(name, options));
 }
-std::unique_ptr<Solver> make_annealer(const std::string& name, const SolverOptions& options,
-                                      const AnnealerSubmission& submission);
-inline std::unique_ptr<Solver> make_annealer(const std::string& name, const SolverOptions& options) {
-  return make_annealer(name, options, submission_for(name, options));
-}
+// The annealer of a registry entry (solvers/solver.hpp), given a period as submission_for says.
+std::unique_ptr<Solver> make_annealer(const SolverInfo& info, const SolverOptions& options);
 
 }  // namespace agvroute

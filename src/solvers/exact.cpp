@@ -46,8 +46,7 @@ bool solve_component(const RoutingProblem& problem, const std::vector<int>& agvs
   std::set<std::vector<int>> seen;
   for (const auto& vars : problem.claim_rows) {
     if (column_of_var[vars.front()] < 0) continue;
-    bool two_agvs = false;
-    for (int v : vars) two_agvs |= problem.agv_of[v] != problem.agv_of[vars.front()];
+    const bool two_agvs = problem.spans_agvs(vars);
     if (!two_agvs || !seen.insert(vars).second) continue;
     CoinPackedVector row;
     for (int v : vars) row.insert(column_of_var[v], 1.0);

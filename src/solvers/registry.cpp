@@ -1,6 +1,6 @@
-// The solvers the controller and the command line can name.
+// The solvers the controller and the command line can name, and what each one is.
+#include <algorithm>
 #include <functional>
-#include <map>
 
 #include "routing/qubo.hpp"
 #include "solvers/annealers.hpp"
@@ -46,43 +46,82 @@ class ExactSolver final : public Solver {
   double time_limit_s_;
 };
 
-using Factory = std::function<std::unique_ptr<Solver>(const SolverOptions&)>;
+using Factory = std::function<std::unique_ptr<Solver>(const SolverInfo&, const SolverOptions&)>;
 
-const std::map<std::string, Factory>& factories() {
-  static const std::map<std::string, Factory> table = {
-      {"greedy", [](const SolverOptions&) {
+struct Entry {
+  SolverInfo info;
+  Factory make;
+};
+
+// The annealers' flags: every annealer reads the common ones, reverse ones the reverse ones.
+std::vector<std::string> annealer_flags(SamplerKind sampler, bool reverse) {
+  std::vector<std::string> flags{"--reads", "--threads", "--anneal-schedule", "--submission", "--postprocess"};
+  if (sampler == SamplerKind::sqa)
+    flags.insert(flags.end(), {"--sweeps-per-us", "--temperature-mk", "--trotter"});
+  else
+    flags.push_back("--sweeps");
+  if (reverse) flags.insert(flags.end(), {"--reversal-distance", "--pause-us", "--no-reinitialize-state"});
+  return flags;
+}
+
+Entry annealer(const std::string& name, SamplerKind sampler, bool reverse, bool by_components = false) {
+  SolverInfo info{name, SolverKind::annealer, sampler, reverse, by_components, annealer_flags(sampler, reverse)};
+  return {info, [](const SolverInfo& i, const SolverOptions& o) { return make_annealer(i, o); }};
+}
+
+// Add a solver here: its entry says what it is and how to make it.
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> table = {
+      {{"greedy", SolverKind::heuristic},
+       [](const SolverInfo&, const SolverOptions&) {
          return std::make_unique<GreedySolver>("greedy", GreedyTieBreak::more_routes_left_yields);
        }},
-      {"greedy-literal", [](const SolverOptions&) {
+      {{"greedy-literal", SolverKind::heuristic},
+       [](const SolverInfo&, const SolverOptions&) {
          return std::make_unique<GreedySolver>("greedy-literal", GreedyTieBreak::higher_index_yields);
        }},
-      {"exact", [](const SolverOptions& o) { return std::make_unique<ExactSolver>(o.time_limit_s); }},
-      {"sa", [](const SolverOptions& o) { return make_annealer("sa", o); }},
-      {"sa-reverse", [](const SolverOptions& o) { return make_annealer("sa-reverse", o); }},
-      {"sa-onehot", [](const SolverOptions& o) { return make_annealer("sa-onehot", o); }},
-      {"sa-onehot-reverse", [](const SolverOptions& o) { return make_annealer("sa-onehot-reverse", o); }},
-      {"sqa-forward", [](const SolverOptions& o) { return make_annealer("sqa-forward", o); }},
-      {"sqa-reverse", [](const SolverOptions& o) { return make_annealer("sqa-reverse", o); }},
+      {{"exact", SolverKind::exact, SamplerKind::none, false, false, {"--time-limit"}},
+       [](const SolverInfo&, const SolverOptions& o) { return std::make_unique<ExactSolver>(o.time_limit_s); }},
+      annealer("sa", SamplerKind::sa, false),
+      annealer("sa-reverse", SamplerKind::sa, true),
+      annealer("sa-onehot", SamplerKind::sa_onehot, false),
+      annealer("sa-onehot-reverse", SamplerKind::sa_onehot, true),
+      annealer("sqa-forward", SamplerKind::sqa, false),
+      annealer("sqa-reverse", SamplerKind::sqa, true, /*by_components=*/true),
   };
   return table;
 }
 
+const Entry& entry(const std::string& name) {
+  for (const Entry& e : entries())
+    if (e.info.name == name) return e;
+  std::string known;
+  for (const auto& key : solver_names()) known += (known.empty() ? "" : ", ") + key;
+  fail_input("--solver", "unknown solver \"" + name + "\" (known: " + known + ")");
+}
+
 }  // namespace
 
+const std::vector<SolverInfo>& solver_registry() {
+  static const std::vector<SolverInfo> infos = [] {
+    std::vector<SolverInfo> list;
+    for (const Entry& e : entries()) list.push_back(e.info);
+    return list;
+  }();
+  return infos;
+}
+
+const SolverInfo& solver_info(const std::string& name) { return entry(name).info; }
+
 std::unique_ptr<Solver> make_solver(const std::string& name, const SolverOptions& options) {
-  const auto& table = factories();
-  auto it = table.find(name);
-  if (it == table.end()) {
-    std::string known;
-    for (const auto& [key, factory] : table) known += (known.empty() ? "" : ", ") + key;
-    fail_input("--solver", "unknown solver \"" + name + "\" (known: " + known + ")");
-  }
-  return it->second(options);
+  const Entry& e = entry(name);
+  return e.make(e.info, options);
 }
 
 std::vector<std::string> solver_names() {
   std::vector<std::string> names;
-  for (const auto& [key, factory] : factories()) names.push_back(key);
+  for (const Entry& e : entries()) names.push_back(e.info.name);
+  std::sort(names.begin(), names.end());
   return names;
 }
 

@@ -51,8 +51,26 @@ class Solver {
   virtual SolveOutcome solve(const RoutingProblem& problem, std::uint64_t seed) = 0;
 };
 
+// What a solver is, declared once in the registry (solvers/registry.cpp) so that no code has
+// to tell it from its name.
+enum class SolverKind { heuristic, exact, annealer };
+enum class SamplerKind { none, sa, sa_onehot, sqa };
+struct SolverInfo {
+  std::string name;
+  SolverKind kind = SolverKind::heuristic;
+  SamplerKind sampler = SamplerKind::none;  // annealers: the sampler (samplers/)
+  bool reverse = false;        // annealers: reverse annealing, started from the greedy plan
+  bool by_components = false;  // annealers: one problem per conflict component unless told otherwise
+  std::vector<std::string> options;  // the command-line flags of SolverOptions it reads
+  bool yields_samples() const { return kind == SolverKind::annealer; }
+};
+
+// The registry: every solver, in a fixed order (heuristics, exact, annealers).
+const std::vector<SolverInfo>& solver_registry();
+// A solver's entry; throws InputError naming --solver for an unknown name.
+const SolverInfo& solver_info(const std::string& name);
 // Creates a solver by name; throws InputError naming the flag for an unknown name.
 std::unique_ptr<Solver> make_solver(const std::string& name, const SolverOptions& options);
-std::vector<std::string> solver_names();
+std::vector<std::string> solver_names();  // sorted
 
 }  // namespace agvroute

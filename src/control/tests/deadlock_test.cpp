@@ -1,4 +1,4 @@
-// Deadlock detection, the deadlock-aware objective, the paper switch and PIBT (issue 6).
+// Deadlock detection, the deadlock-aware objective, the paper switch and PIBT.
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -76,12 +76,11 @@ TEST(DeadlockAware, PaperSwitchIgnoresEveryDeadlockInput) {
     s.stall_periods = 3 + i;
     s.rank = 0.1 * i;
     s.blocked = true;
-    s.yielding = i % 2 == 0;
-    s.keep_clear = {stations[0], stations[1]};
-    s.pusher_node = stations[(i + 1) % stations.size()];
-    s.closed_arcs = {0, 1, 2};
-    s.no_return_arcs = {3};
-    s.no_stop = {stations[2]};
+    s.restrictions.give_way = i % 2 == 0;
+    s.restrictions.keep_clear = {stations[0], stations[1]};
+    s.restrictions.pusher_node = stations[(i + 1) % stations.size()];
+    s.restrictions.closed_arcs = {{0, 6}, {1, 6}, {2, 6}, {3, plant.num_nodes()}};
+    s.restrictions.no_stop = {stations[2]};
     decorated.push_back(s);
   }
   CandidateOptions options;
@@ -115,14 +114,17 @@ TEST(DeadlockDetection, CycleOfWaitingAgvsIsDetected) {
   const DistanceTable distances(plant);
   const std::vector<int> at{0, 1, 2, 3};
   const std::vector<int> goals{2, 0, 1, 1};  // AGV 3 waits for AGV 0, on the chain into the cycle
-  const std::vector<int> waits_for = wait_for_graph(plant, distances, at, goals, {false, false, false, false});
+  std::vector<AgvStatus> status(4);
+  for (int i = 0; i < 4; ++i) status[i] = {plant.index_of(at[i]), plant.index_of(goals[i])};
+  const FleetSnapshot fleet(plant, distances, 0, 0, status);
+  const std::vector<int> waits_for = wait_for_graph(fleet, {false, false, false, false});
   EXPECT_EQ(waits_for, (std::vector<int>{1, 2, 0, 0}));
   const std::vector<bool> short_wait = deadlocked_agvs(waits_for, goals, {1, 1, 1, 1}, 5);
   EXPECT_EQ(short_wait, (std::vector<bool>{true, true, true, false}));
   const std::vector<bool> long_wait = deadlocked_agvs(waits_for, goals, {5, 5, 5, 5}, 5);
   EXPECT_EQ(long_wait, (std::vector<bool>{true, true, true, true}));
   // An AGV that moved waits for nobody: no cycle.
-  const std::vector<int> broken = wait_for_graph(plant, distances, at, goals, {false, true, false, false});
+  const std::vector<int> broken = wait_for_graph(fleet, {false, true, false, false});
   EXPECT_EQ(broken[1], -1);
   EXPECT_EQ(deadlocked_agvs(broken, goals, {5, 5, 5, 5}, 5), std::vector<bool>(4, false));
 
@@ -151,7 +153,7 @@ TEST(Pibt, NeverProducesAConflictOnAnyPlantInTheRepo) {
     config.agvs = std::min(20, plant.num_nodes() / 4);
     config.iterations = 60;
     config.seed = 7;
-    PibtSolver pibt;
+    PibtController pibt;
     const SimulationResult result = simulate(plant, pibt, config);
     EXPECT_EQ(result.collisions, 0) << plant.name();
     const ReplayReport replay = replay_trace(plant, trace_json(result));
@@ -166,12 +168,11 @@ TEST(Pibt, NeverProducesAConflictOnAnyPlantInTheRepo) {
 TEST(Pibt, IsDeterministicForASeedAndMovesTheFleet) {
   SimulationConfig config;
   config.iterations = 40;
-  PibtSolver a, b;
+  PibtController a, b;
   const SimulationResult first = simulate(Plant::default_plant(), a, config);
   const SimulationResult second = simulate(Plant::default_plant(), b, config);
   EXPECT_EQ(first.positions, second.positions);
   EXPECT_GT(first.completed_tasks, 0);
-  EXPECT_THROW(a.solve(RoutingProblem{}, 1), InputError);
 }
 
 TEST(DeadlockAware, NoConflictsOnTheDeadlockPlants) {
@@ -185,6 +186,44 @@ TEST(DeadlockAware, NoConflictsOnTheDeadlockPlants) {
     EXPECT_EQ(result.fallbacks, 0) << file;
     EXPECT_TRUE(replay_trace(plant, trace_json(result)).errors.empty()) << file;
   }
+}
+
+TEST(DeadlockAware, OnAOneWayPlantTheDeadlockAwareProblemIsThePapers) {
+  SimulationConfig config;
+  config.iterations = 60;
+  auto exact = make_controller("exact", {});
+  config.candidates.objective = Objective::paper;
+  const SimulationResult paper = simulate(Plant::default_plant(), *exact, config);
+  config.candidates.objective = Objective::deadlock_aware;
+  const SimulationResult aware = simulate(Plant::default_plant(), *exact, config);
+  EXPECT_EQ(paper.positions, aware.positions);
+  EXPECT_GT(paper.completed_tasks, 0);
+}
+
+// The two-way warehouse, on a shorter run than `bench deadlock`: 20 AGVs on the two-way warehouse never stall more
+// than 10 periods, and do better than PIBT; the paper's objective jams there.
+TEST(DeadlockAware, TheTwoWayWarehouseRunsWithoutLongStalls) {
+  const Plant plant = Plant::load(std::filesystem::path(AGVROUTE_SOURCE_DIR) / "plants/warehouse-two-way.json");
+  SimulationConfig config;
+  config.iterations = 150;
+  PibtController pibt;
+  const SimulationResult baseline = simulate(plant, pibt, config);
+  SolverOptions few_reads;
+  few_reads.reads = 10;
+  for (const char* name : {"exact", "sa-onehot"}) {
+    auto solver = make_controller(name, few_reads);
+    const SimulationResult result = simulate(plant, *solver, config);
+    EXPECT_LE(result.max_stall_periods, 10) << name;
+    EXPECT_EQ(result.collisions, 0) << name;
+    EXPECT_GE(result.completed_tasks, baseline.completed_tasks) << name;
+    EXPECT_GT(result.completed_tasks, 80) << name;
+    const ReplayReport replay = replay_trace(plant, trace_json(result));
+    EXPECT_TRUE(replay.errors.empty()) << name;
+    EXPECT_EQ(replay.completed_tasks, result.completed_tasks) << name;
+  }
+  config.candidates.objective = Objective::paper;
+  auto exact = make_controller("exact", {});
+  EXPECT_GT(simulate(plant, *exact, config).max_stall_periods, 50);
 }
 
 }  // namespace

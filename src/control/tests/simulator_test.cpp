@@ -11,7 +11,7 @@ namespace {
 
 SimulationResult run(const std::string& solver_name, int agvs, int iterations, std::uint64_t seed = 1) {
   const Plant plant = Plant::default_plant();
-  auto solver = make_solver(solver_name, {});
+  auto solver = make_controller(solver_name, {});
   SimulationConfig config;
   config.agvs = agvs;
   config.iterations = iterations;
@@ -88,7 +88,7 @@ TEST(Simulator, TasksFromAListAreDoneInOrderAndThenAgvsIdle) {
   config.tasks = std::vector<Task>{{0, plant.node(s[0]).id, plant.node(s[5]).id},
                                    {1, plant.node(s[3]).id, plant.node(s[9]).id},
                                    {2, plant.node(s[7]).id, plant.node(s[1]).id}};
-  auto solver = make_solver("exact", {});
+  auto solver = make_controller("exact", {});
   const SimulationResult result = simulate(plant, *solver, config);
   EXPECT_EQ(result.completed_tasks, 3);
   EXPECT_EQ(result.tasks_used.size(), 3u);
@@ -117,7 +117,7 @@ TEST(Simulator, GreedyTieBreakKeepsTheFleetMovingWhereTheLiteralReadingJams) {
       SimulationConfig config;
       config.seed = seed;
       config.candidates.objective = Objective::paper;
-      auto solver = make_solver(solver_name, {});
+      auto solver = make_controller(solver_name, {});
       worst = std::max(worst, simulate(plant, *solver, config).max_stall_periods);
     }
     return worst;

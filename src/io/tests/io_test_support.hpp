@@ -49,7 +49,7 @@ inline const std::vector<RoutingProblem>& dumped_default_plant_problems() {
     config.iterations = 6;
     config.seed = 7;
     config.dump_problems = dir.path();
-    auto solver = make_solver("greedy", {});
+    auto solver = make_controller("greedy", {});
     simulate(Plant::default_plant(), *solver, config);
     std::vector<RoutingProblem> out;
     for (int period = 0; period < config.iterations; ++period)

@@ -70,7 +70,7 @@ TEST(IoPlant, SamplesConvertWithTheirStationsAndSimulateWithoutCollisions) {
     // Imported maps have two-way roads, where the paper's plain objective can jam
     // (docs/deadlocks.md); the deadlock-aware problem keeps these small fleets working.
     config.candidates.objective = Objective::deadlock_aware;
-    auto solver = make_solver("greedy", {});
+    auto solver = make_controller("greedy", {});
     const SimulationResult result = simulate(plant, *solver, config);
     EXPECT_EQ(result.collisions, 0);
     EXPECT_GT(result.completed_tasks, 0);

@@ -56,7 +56,7 @@ int two_way_segments(const Plant& plant) {
 // A simulation directory as `agvroute simulate --out` writes it.
 std::filesystem::path write_simulation(const std::string& name, int agvs, int iterations) {
   const Plant plant = Plant::default_plant();
-  auto solver = make_solver("greedy", {});
+  auto solver = make_controller("greedy", {});
   SimulationConfig config;
   config.agvs = agvs;
   config.iterations = iterations;

@@ -45,7 +45,7 @@ TEST(SamplersSimulation, EveryAnnealerRunsCollisionFreeAndReplays) {
   options.sweeps_per_us = 1;
   options.trotter_slices = 4;
   for (const std::string& name : annealer_names()) {
-    auto solver = make_solver(name, options);
+    auto solver = make_controller(name, options);
     SimulationConfig config;
     config.agvs = 10;
     config.iterations = 30;

@@ -1,0 +1,65 @@
+#pragma once
+// The seam between the world and what steers it. The world (control/simulator.hpp, or a real
+// fleet) owns tasks, motion and measurement; every period it hands a controller a
+// FleetSnapshot and executes the moves it gets back. A controller sees no tasks list, no trace
+// and no metrics, only the snapshot.
+//
+//   PeriodController (control/period_controller.hpp): the paper's pipeline, one optimisation
+//     per period: snapshot -> traffic policies -> route restrictions -> build_problem ->
+//     Solver -> greedy fallback.
+//   PibtController (control/pibt.hpp): PIBT, one step at a time on the plant.
+//
+// Controllers are made by name (make_controller): every solver name of the registry
+// (solvers/solver.hpp) is a PeriodController with that solver, plus "pibt".
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/fleet_snapshot.hpp"
+#include "control/traffic_policy.hpp"
+#include "plant/plant.hpp"
+#include "routing/candidates.hpp"
+#include "solvers/solver.hpp"
+
+namespace agvroute {
+
+// How a controller is set up for a run.
+struct ControllerSetup {
+  int agvs = 0;
+  std::uint64_t seed = 1;
+  CandidateOptions candidates;    // the period's problem (horizon = steps per period)
+  TrafficPolicyOptions traffic;   // the deadlock-aware objective's traffic policies
+  std::filesystem::path dump_problems;  // PeriodController: write each period's problem here (empty: no)
+};
+
+// What a controller returns: every AGV's next nodes (indices), the same number of steps for
+// all (at least 1, at most the horizon), and what the world may want to record.
+struct PlannedMoves {
+  std::vector<std::vector<int>> nodes;  // [agv][step - 1]
+  double solve_ms = 0;     // time spent planning (the solver, or PIBT's step)
+  int problem_size = 0;    // candidate routes offered (0 when no problem was built)
+  bool fallback = false;   // the solver's plan broke a constraint; the greedy plan was used
+  bool hit_limit = false;  // the solver stopped on a time limit
+  int steps() const { return nodes.empty() ? 0 : static_cast<int>(nodes.front().size()); }
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual std::string name() const = 0;
+  // The objective it pursues, as summary.json names it: "paper", "deadlock-aware" or "pibt".
+  virtual std::string objective() const = 0;
+  // Whether it plans by the candidate problem's objective (--objective); PIBT does not.
+  virtual bool pursues_objective() const { return true; }
+  // Called once before the first plan().
+  virtual void start(const Plant& plant, const DistanceTable& distances, const ControllerSetup& setup) = 0;
+  virtual PlannedMoves plan(const FleetSnapshot& fleet) = 0;
+};
+
+// A controller by name; InputError naming --solver for an unknown one.
+std::unique_ptr<Controller> make_controller(const std::string& name, const SolverOptions& options);
+std::vector<std::string> controller_names();  // sorted
+
+}  // namespace agvroute

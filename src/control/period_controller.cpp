@@ -1,0 +1,122 @@
+#include "control/period_controller.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "control/policies/corridor_flow.hpp"
+#include "control/policies/dead_end_stack.hpp"
+#include "control/policies/yield_rule.hpp"
+#include "control/seed_streams.hpp"
+#include "solvers/greedy.hpp"
+#include "util/files.hpp"
+#include "util/rng.hpp"
+
+namespace agvroute {
+
+PeriodController::PeriodController(std::unique_ptr<Solver> solver) : solver_(std::move(solver)) {}
+
+std::string PeriodController::objective() const {
+  return setup_.candidates.objective == Objective::paper ? "paper" : "deadlock-aware";
+}
+
+void PeriodController::start(const Plant& plant, const DistanceTable& distances, const ControllerSetup& setup) {
+  plant_ = &plant;
+  distances_ = &distances;
+  setup_ = setup;
+  const int n = setup.agvs, horizon = setup.candidates.horizon;
+  goal_since_.assign(n, 0);
+  last_goal_.assign(n, -2);
+  tie_.assign(n, 0);
+  Rng rng(derive_seed(setup.seed, seed_stream::priority_ties));
+  for (auto& value : tie_) value = rng();
+  // The traffic policies, in the order they run: a later one sees what the earlier decided.
+  policies_.clear();
+  corridors_.reset();
+  if (setup.candidates.objective != Objective::deadlock_aware) return;
+  const TrafficPolicyOptions& traffic = setup.traffic;
+  const long closed_arc_cost = traffic.closed_arc_cost > 0 ? traffic.closed_arc_cost : 2 * horizon;
+  if (traffic.traffic_blocks) {
+    corridors_.emplace(plant);
+    policies_.push_back(std::make_unique<DeadEndStack>(*corridors_, horizon, closed_arc_cost, traffic.dead_end_stack));
+    policies_.push_back(std::make_unique<CorridorFlow>(*corridors_, horizon, closed_arc_cost, traffic.drain_after));
+  }
+  if (traffic.sidings)
+    policies_.push_back(
+        std::make_unique<YieldRule>(n, horizon, corridors_ ? &*corridors_ : nullptr, traffic.yield_periods));
+}
+
+std::vector<double> PeriodController::priority_ranks(const FleetSnapshot& fleet) {
+  const int n = fleet.size();
+  for (int i = 0; i < n; ++i) {
+    if (fleet.agv(i).goal != last_goal_[i]) goal_since_[i] = fleet.period();
+    last_goal_[i] = fleet.agv(i).goal;
+  }
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return goal_since_[a] != goal_since_[b] ? goal_since_[a] > goal_since_[b] : tie_[a] < tie_[b];
+  });
+  std::vector<double> rank(n);
+  for (int pos = 0; pos < n; ++pos) rank[order[pos]] = static_cast<double>(pos) / n;
+  return rank;
+}
+
+std::vector<AgvPlanState> PeriodController::plan_states(const FleetSnapshot& fleet) {
+  const int n = fleet.size();
+  TrafficDecisions decisions(n);
+  decisions.rank = priority_ranks(fleet);
+  for (const auto& policy : policies_) policy->apply(fleet, decisions);
+  std::vector<AgvPlanState> states(n);
+  for (int i = 0; i < n; ++i) {
+    const AgvStatus& agv = fleet.agv(i);
+    AgvPlanState& s = states[i];
+    s.node = agv.node;
+    s.goal = agv.goal;
+    s.next_goal = agv.next_goal;
+    s.after_goal = fleet.after_goal(i);
+    s.stall_periods = agv.stall_periods;
+    s.rank = decisions.rank[i];
+    const int next = fleet.preferred_next(i);
+    const int ahead = next >= 0 ? fleet.standing(next) : -1;
+    s.blocked = ahead >= 0;
+    if (ahead >= 0 && fleet.agv(ahead).goal < 0) states[ahead].in_the_way = true;
+    s.restrictions = std::move(decisions.restrictions[i]);
+  }
+  return states;
+}
+
+void PeriodController::dump(const RoutingProblem& problem, int period) const {
+  const auto stem = setup_.dump_problems / fmt::format("{:06d}", period);
+  write_text_file_atomically(stem.string() + ".json", problem.to_json().dump() + "\n");
+  write_text_file_atomically(stem.string() + ".lp", to_lp(problem));
+}
+
+PlannedMoves PeriodController::plan(const FleetSnapshot& fleet) {
+  const RoutingProblem problem = build_problem(*plant_, *distances_, plan_states(fleet), setup_.candidates);
+  if (!setup_.dump_problems.empty()) dump(problem, fleet.period());
+  PlannedMoves moves;
+  moves.problem_size = problem.num_vars();
+  const auto solving = std::chrono::steady_clock::now();
+  SolveOutcome outcome =
+      solver_->solve(problem, derive_seed(setup_.seed, seed_stream::period_solve_base + fleet.period()));
+  moves.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - solving).count();
+  moves.hit_limit = outcome.hit_limit;
+  Assignment plan = std::move(outcome.assignment);
+  if (!is_feasible(problem, plan)) {
+    plan = greedy_plan(problem);
+    moves.fallback = true;
+  }
+  const int horizon = setup_.candidates.horizon;
+  for (int i = 0; i < fleet.size(); ++i) {
+    const auto& nodes = problem.routes[i][plan[i]].nodes;
+    std::vector<int>& steps = moves.nodes.emplace_back();
+    for (int t = 1; t <= horizon; ++t)
+      steps.push_back(plant_->index_of(nodes[std::min<std::size_t>(t, nodes.size() - 1)]));
+  }
+  return moves;
+}
+
+}  // namespace agvroute

@@ -1,0 +1,44 @@
+#pragma once
+// The paper's controller: one optimisation per period (Haba, Ohzeki & Tanaka, Sci. Rep. 2022).
+//
+//   snapshot -> priority order -> traffic policies (control/policies/, deadlock-aware objective
+//   only) -> route restrictions -> build_problem (routing/candidates.hpp) -> Solver -> plan;
+//   a plan that breaks a constraint is replaced by the greedy plan (counted as a fallback).
+//
+// The priority order, as in PIBT: the AGV that has been after its current goal longest goes
+// first; fixed tie-breakers drawn from the seed.
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "control/controller.hpp"
+#include "control/policies/corridor_map.hpp"
+
+namespace agvroute {
+
+class PeriodController final : public Controller {
+ public:
+  explicit PeriodController(std::unique_ptr<Solver> solver);
+  std::string name() const override { return solver_->name(); }
+  std::string objective() const override;
+  void start(const Plant& plant, const DistanceTable& distances, const ControllerSetup& setup) override;
+  PlannedMoves plan(const FleetSnapshot& fleet) override;
+
+  // The period's problem inputs, policies applied (what plan() builds its problem from).
+  std::vector<AgvPlanState> plan_states(const FleetSnapshot& fleet);
+
+ private:
+  std::vector<double> priority_ranks(const FleetSnapshot& fleet);
+  void dump(const RoutingProblem& problem, int period) const;
+
+  std::unique_ptr<Solver> solver_;
+  const Plant* plant_ = nullptr;
+  const DistanceTable* distances_ = nullptr;
+  ControllerSetup setup_;
+  std::optional<CorridorMap> corridors_;
+  std::vector<std::unique_ptr<TrafficPolicy>> policies_;
+  std::vector<int> goal_since_, last_goal_;
+  std::vector<std::uint64_t> tie_;
+};
+
+}  // namespace agvroute

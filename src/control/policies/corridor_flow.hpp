@@ -1,0 +1,49 @@
+#pragma once
+// Same-direction blocks on single-lane through corridors (a corridor with two ends,
+// control/policies/corridor_map.hpp), after openTCS's "same direction" blocks (openTCS user's
+// guide, "Blocks"): while AGVs are in the corridor, all travel the same way, and the arcs
+// against that flow (the far end's entry included) are closed to everyone.
+//   - The flow follows the AGVs inside: where all want the same end, it goes there; otherwise it
+//     stays, or follows the highest priority. An empty corridor with requests at both ends is
+//     entered from the side that has waited longer, then from the side a pending flow keeps
+//     its entrants on, then from the nearest requester's side.
+//   - An AGV inside whose goal lies behind it goes on and round: the arcs back are closed for it
+//     with a surcharge of more than any way round in d*, so going on is progress.
+//   - The drain: when AGVs have waited `drain_after` periods at the closed end, the open end
+//     closes too, so the corridor empties and the flow can turn.
+//   - Nobody outside may end a route on the junction the flow comes out onto.
+#include <array>
+#include <vector>
+
+#include "control/policies/corridor_map.hpp"
+#include "control/traffic_policy.hpp"
+
+namespace agvroute {
+
+class CorridorFlow final : public TrafficPolicy {
+ public:
+  CorridorFlow(const CorridorMap& map, int horizon, long closed_arc_cost, int drain_after = 2)
+      : map_(map), horizon_(horizon), closed_arc_cost_(closed_arc_cost), drain_after_(drain_after),
+        flow_to_(map.corridors().size(), -1), held_(map.corridors().size(), {0, 0}) {}
+  void apply(const FleetSnapshot& fleet, TrafficDecisions& decisions) override;
+  // The end (0 or 1) corridor c's traffic flows to, or -1 while it is free.
+  int flow_to(int c) const { return flow_to_[c]; }
+
+ private:
+  // Picks the flow of corridor c for this period.
+  void choose_flow(const FleetSnapshot& fleet, const TrafficDecisions& decisions, int c,
+                   const std::vector<int>& occupants, const std::vector<CorridorRequest>& requests,
+                   const std::vector<std::vector<CorridorRequest>>& at_end);
+  // Closes what runs against the flow; returns which entries are closed.
+  std::vector<bool> close_against_flow(const FleetSnapshot& fleet, TrafficDecisions& decisions, int c,
+                                       bool occupied);
+
+  const CorridorMap& map_;
+  int horizon_;
+  long closed_arc_cost_;
+  int drain_after_;
+  std::vector<int> flow_to_;                      // [corridor]
+  std::vector<std::array<int, 2>> held_;          // [corridor][end]: periods a requester has waited there
+};
+
+}  // namespace agvroute

@@ -1,0 +1,57 @@
+#include "control/tasks.hpp"
+
+#include <fmt/format.h>
+
+#include "control/seed_streams.hpp"
+#include "util/errors.hpp"
+#include "util/files.hpp"
+#include "util/rng.hpp"
+
+namespace agvroute {
+
+std::vector<Task> load_tasks(const std::filesystem::path& path, const Plant& plant) {
+  const std::string source = path.string();
+  nlohmann::json doc = read_json_file(path);
+  const nlohmann::json* list = &doc;
+  if (doc.is_object()) {
+    if (!doc.contains("tasks")) fail_input(source, "missing \"tasks\"");
+    list = &doc["tasks"];
+  }
+  if (!list->is_array()) fail_input(source, "\"tasks\" must be an array");
+  std::vector<Task> tasks;
+  for (std::size_t k = 0; k < list->size(); ++k) {
+    const std::string where = fmt::format("{}: tasks[{}]", source, k);
+    const auto& item = (*list)[k];
+    if (!item.is_object() || !item.contains("pickup") || !item.contains("dropoff") ||
+        !item["pickup"].is_number_integer() || !item["dropoff"].is_number_integer())
+      fail_input(where, "needs whole-number \"pickup\" and \"dropoff\" node ids");
+    Task task{item.value("id", static_cast<int>(k)), item["pickup"].get<int>(), item["dropoff"].get<int>()};
+    for (int id : {task.pickup, task.dropoff}) {
+      const int index = plant.index_of(id);
+      if (index < 0) fail_input(where, fmt::format("unknown node id {}", id));
+      if (!plant.node(index).station) fail_input(where, fmt::format("node {} is not a station", id));
+    }
+    if (task.pickup == task.dropoff) fail_input(where, "pick-up and drop-off are the same station");
+    tasks.push_back(task);
+  }
+  return tasks;
+}
+
+TaskSource::TaskSource(const Plant& plant, std::uint64_t seed, std::optional<std::vector<Task>> tasks)
+    : plant_(plant), seed_(seed), tasks_(std::move(tasks)) {}
+
+std::optional<Task> TaskSource::next() {
+  if (tasks_) {
+    if (next_ >= tasks_->size()) return std::nullopt;
+    return (*tasks_)[next_++];
+  }
+  Rng rng(derive_seed(seed_, seed_stream::task_base + next_));
+  const auto& stations = plant_.stations();
+  const int p = static_cast<int>(rng.below(stations.size()));
+  int d = static_cast<int>(rng.below(stations.size() - 1));
+  if (d >= p) ++d;
+  Task task{static_cast<int>(next_++), plant_.node(stations[p]).id, plant_.node(stations[d]).id};
+  return task;
+}
+
+}  // namespace agvroute

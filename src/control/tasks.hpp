@@ -1,0 +1,37 @@
+#pragma once
+// Transport tasks: (pick-up, drop-off) station pairs, from a file or drawn from the seed.
+// An AGV without a task takes the next one from the shared list; at its pick-up it loads, at
+// its drop-off the task is complete (no dwell).
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "plant/plant.hpp"
+
+namespace agvroute {
+
+struct Task {
+  int id = 0;
+  int pickup = 0, dropoff = 0;  // node ids
+};
+
+// Task file (JSON): {"tasks": [{"pickup": 3, "dropoff": 17}, ...]} or a bare list of such
+// objects; "id" is optional (defaults to the position in the list). Both must be stations.
+std::vector<Task> load_tasks(const std::filesystem::path& path, const Plant& plant);
+
+// The shared task list: the given one, or an endless one drawn task by task from the seed.
+class TaskSource {
+ public:
+  TaskSource(const Plant& plant, std::uint64_t seed, std::optional<std::vector<Task>> tasks);
+  std::optional<Task> next();
+
+ private:
+  const Plant& plant_;
+  std::uint64_t seed_;
+  std::optional<std::vector<Task>> tasks_;
+  std::size_t next_ = 0;
+};
+
+}  // namespace agvroute

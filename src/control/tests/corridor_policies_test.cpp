@@ -1,0 +1,136 @@
+// The corridor map and the two corridor policies: the dead-end stack and the corridor flow.
+#include <gtest/gtest.h>
+
+#include "control/policies/corridor_flow.hpp"
+#include "control/policies/corridor_map.hpp"
+#include "control/policies/dead_end_stack.hpp"
+#include "control/tests/policy_test_support.hpp"
+#include "routing/candidates.hpp"
+
+namespace agvroute {
+namespace {
+
+using testing::AgvAt;
+using testing::closes;
+using testing::contains;
+using testing::fleet_of;
+using testing::repo_plant;
+using testing::surcharge_of;
+
+constexpr int kHorizon = 3;
+constexpr long kClosedCost = 2 * kHorizon;
+
+TEST(CorridorMap, FindsTheAislesOfTheWarehouseAndTheSpursOfTheMixedPlant) {
+  const Plant warehouse = repo_plant("warehouse-two-way.json");
+  const CorridorMap map(warehouse);
+  int dead_ends = 0, through = 0;
+  for (const auto& corridor : map.corridors()) {
+    dead_ends += corridor.ends.size() == 1;
+    through += corridor.ends.size() == 2;
+    EXPECT_EQ(corridor.nodes.size(), 6u);  // every aisle: y = 1..6
+  }
+  EXPECT_EQ(dead_ends, 4);
+  EXPECT_EQ(through, 4);
+  // The dead-end aisle at x = 3 runs from its mouth (51, next to junction 3) to its tip (56).
+  const auto& aisle = map.corridors()[map.corridor_of(warehouse.index_of(51))];
+  EXPECT_EQ(aisle.nodes.front(), warehouse.index_of(51));
+  EXPECT_EQ(aisle.nodes.back(), warehouse.index_of(56));
+  EXPECT_EQ(aisle.ends[0].outside, warehouse.index_of(3));
+  EXPECT_EQ(map.corridor_of(warehouse.index_of(3)), -1);  // junctions belong to no corridor
+
+  const Plant mixed = repo_plant("mixed.json");
+  const CorridorMap spurs(mixed);
+  EXPECT_EQ(spurs.corridors().size(), 8u);
+  for (const auto& corridor : spurs.corridors()) EXPECT_EQ(corridor.ends.size(), 1u);
+  EXPECT_TRUE(CorridorMap(Plant::default_plant()).corridors().empty());  // all one-way
+}
+
+// Ranks: the priority order the controller would give (higher yields less).
+TrafficDecisions decisions_with_ranks(std::vector<double> ranks) {
+  TrafficDecisions decisions(static_cast<int>(ranks.size()));
+  decisions.rank = std::move(ranks);
+  return decisions;
+}
+
+TEST(DeadEndStack, ADeadEndFillsLastInFirstOutAndItsJunctionStaysClear) {
+  const Plant plant = repo_plant("warehouse-two-way.json");
+  const DistanceTable distances(plant);
+  const CorridorMap map(plant);
+  DeadEndStack stack(map, kHorizon, kClosedCost);
+  // The dead-end aisle at x = 3: mouth 51 (junction 3), station 52, 53, 54, station 55, tip 56.
+  const int entry = plant.arc_between(plant.index_of(3), plant.index_of(51));
+  // Two AGVs head for stations in the empty aisle; the nearer one goes in first.
+  {
+    const FleetSnapshot fleet = fleet_of(plant, distances, {{2, 52}, {1, 55}});
+    TrafficDecisions d = decisions_with_ranks({0, 0.9});
+    stack.apply(fleet, d);
+    EXPECT_FALSE(closes(d.restrictions[0], entry));
+    EXPECT_TRUE(closes(d.restrictions[1], entry));
+    EXPECT_EQ(surcharge_of(d.restrictions[1], entry), kClosedCost);
+    EXPECT_TRUE(contains(d.restrictions[1].no_stop, plant.index_of(3)));
+    EXPECT_EQ(d.holder_ahead[1], 0);
+  }
+  // Once the first is inside, the second (bound deeper than the first stands) may not follow,
+  // nor wait on the junction.
+  {
+    const FleetSnapshot fleet = fleet_of(plant, distances, {{51, 52}, {2, 55}});
+    TrafficDecisions d = decisions_with_ranks({0, 0.9});
+    stack.apply(fleet, d);
+    EXPECT_TRUE(d.restrictions[0].closed_arcs.empty());
+    EXPECT_TRUE(closes(d.restrictions[1], entry));
+    const RoutingProblem problem =
+        build_problem(plant, distances, testing::plan_states(fleet, d), CandidateOptions{});
+    for (const auto& route : problem.routes[1]) {  // its routes stop short of the junction
+      EXPECT_NE(route.nodes.back(), 3);
+      EXPECT_FALSE(contains(route.nodes, 51));
+    }
+  }
+  // But one bound for 52 may follow an AGV that is deeper in (at 54, going on to 55), and that
+  // one may not come back up onto 52 while the newcomer is on its way there.
+  const FleetSnapshot fleet = fleet_of(plant, distances, {{54, 55}, {2, 52}});
+  TrafficDecisions d = decisions_with_ranks({0, 0});
+  stack.apply(fleet, d);
+  EXPECT_FALSE(closes(d.restrictions[1], entry));
+  EXPECT_TRUE(closes(d.restrictions[0], plant.arc_between(plant.index_of(53), plant.index_of(52))));
+  // One at a time when stacking is off.
+  DeadEndStack single(map, kHorizon, kClosedCost, /*stack_entry=*/false);
+  TrafficDecisions one = decisions_with_ranks({0, 0});
+  single.apply(fleet, one);
+  EXPECT_TRUE(closes(one.restrictions[1], entry));
+}
+
+TEST(CorridorFlow, ACorridorFlowsOneWayAndWhoeverIsInsideGoesOnAndRound) {
+  const Plant plant = repo_plant("warehouse-two-way.json");
+  const DistanceTable distances(plant);
+  const CorridorMap map(plant);
+  CorridorFlow flow(map, kHorizon, kClosedCost);
+  // Through aisle x = 6: 57 (bottom, junction 6) .. 62 (top, junction 63 on the back road).
+  // AGV 0 (high priority) heads up to 61; AGV 1, above it, has its goal 58 behind it;
+  // AGV 2 waits on the top junction to come down.
+  const FleetSnapshot fleet = fleet_of(plant, distances, {{59, 61}, {60, 58}, {63, 58}});
+  TrafficDecisions d = decisions_with_ranks({0.9, 0.1, 0.5});
+  flow.apply(fleet, d);
+  const int down = plant.arc_between(plant.index_of(60), plant.index_of(59));
+  const int in_from_top = plant.arc_between(plant.index_of(63), plant.index_of(62));
+  EXPECT_EQ(surcharge_of(d.restrictions[1], down), plant.num_nodes());  // shut while it is in there
+  EXPECT_EQ(surcharge_of(d.restrictions[2], in_from_top), kClosedCost);
+  EXPECT_TRUE(contains(d.restrictions[2].no_stop, plant.index_of(63)));
+
+  const RoutingProblem problem = build_problem(plant, distances, testing::plan_states(fleet, d), CandidateOptions{});
+  auto best = [&](int agv) {
+    const auto& group = problem.routes[agv];
+    return *std::min_element(group.begin(), group.end(),
+                             [](const auto& a, const auto& b) { return a.cost < b.cost; });
+  };
+  // AGV 1 cannot turn back, so its best route carries on up and out.
+  const CandidateRoute going_on = best(1);
+  EXPECT_GT(going_on.nodes.size(), 1u);
+  EXPECT_EQ(going_on.nodes[1], 61);
+  for (const auto& route : problem.routes[1]) EXPECT_FALSE(contains(route.nodes, 59));
+  // AGV 2 stands on the aisle's exit: waiting there is its worst choice.
+  for (std::size_t r = 1; r < problem.routes[2].size(); ++r)
+    EXPECT_LT(problem.routes[2][r].cost, problem.routes[2][0].cost);
+}
+
+}  // namespace
+}  // namespace agvroute

@@ -1,0 +1,38 @@
+#pragma once
+// A traffic policy: a rule that, each period, looks at the fleet and tells the problem builder
+// what each AGV may not do (route restrictions, routing/route_restrictions.hpp). The period
+// controller runs its policies in order on one TrafficDecisions; a later policy sees what the
+// earlier ones decided. The policies are in control/policies/, one per file; docs/deadlocks.md
+// says what each is for and docs/architecture.md how to add one.
+#include <vector>
+
+#include "control/fleet_snapshot.hpp"
+#include "routing/route_restrictions.hpp"
+
+namespace agvroute {
+
+struct TrafficPolicyOptions {
+  bool traffic_blocks = true;  // same-direction blocks and last-in-first-out dead ends on single-lane corridors
+  bool dead_end_stack = true;  // a dead end takes AGVs last in, first out (false: one at a time)
+  bool sidings = true;         // the yield rule: who gives way in a head-on meeting, and sidings
+  int closed_arc_cost = 0;     // d* surcharge of an arc closed for now; 0 = automatic: 2 * horizon
+  int drain_after = 2;         // periods AGVs wait at a corridor's closed end before its open end closes too
+  int yield_periods = 5;       // periods a yield decision lasts at most
+};
+
+struct TrafficDecisions {
+  explicit TrafficDecisions(int agvs) : restrictions(agvs), rank(agvs, 0), holder_ahead(agvs, -1) {}
+  std::vector<RouteRestrictions> restrictions;  // per AGV
+  // Priority in [0, 1), higher yields less: set by the controller, changed by policies.
+  std::vector<double> rank;
+  // The AGV holding the block each AGV is heading into (so it waits for that one), or -1.
+  std::vector<int> holder_ahead;
+};
+
+class TrafficPolicy {
+ public:
+  virtual ~TrafficPolicy() = default;
+  virtual void apply(const FleetSnapshot& fleet, TrafficDecisions& decisions) = 0;
+};
+
+}  // namespace agvroute
