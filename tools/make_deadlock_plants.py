@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the two plants used to study deadlocks (issue 6):
+"""Writes the two plants used to study deadlocks:
 
 plants/warehouse-two-way.json -- a warehouse whose aisles are single-lane two-way roads.
   The main road along the top is two one-way lanes (y = 0 eastbound, y = -1 westbound,

@@ -2,7 +2,7 @@
 // PIBT, priority inheritance with backtracking: Okumura, Machida, Défago & Tamura,
 // "Priority inheritance with backtracking for iterative multi-agent path finding",
 // Artificial Intelligence 310 (2022). Written from the paper, as agvroute's lifelong-MAPF
-// baseline (issue 6).
+// baseline: a Controller (control/controller.hpp) that plans one step at a time.
 //
 // Every step, agents are taken in descending priority (steps since their goal last changed,
 // plus a fixed tie-breaker in [0, 1)). An agent tries its out-neighbours and its own node in

@@ -132,5 +132,33 @@ TEST(CorridorFlow, ACorridorFlowsOneWayAndWhoeverIsInsideGoesOnAndRound) {
     EXPECT_LT(problem.routes[2][r].cost, problem.routes[2][0].cost);
 }
 
+// The drain: once AGVs have waited drain_after periods at a corridor's closed end, its open end
+// closes too, so the corridor empties and the flow can turn. (Switching the drain off fails
+// this test: checked.)
+TEST(CorridorFlow, WaitingAtTheClosedEndDrainsTheCorridor) {
+  const Plant plant = repo_plant("warehouse-two-way.json");
+  const DistanceTable distances(plant);
+  const CorridorMap map(plant);
+  CorridorFlow flow(map, kHorizon, kClosedCost, /*drain_after=*/2);
+  // AGV 0 goes up the through aisle x = 6 (58 -> 61); AGV 1 waits at the top (63) to come
+  // down; AGV 2 at the bottom junction (6) wants in behind AGV 0.
+  const FleetSnapshot fleet = fleet_of(plant, distances, {{58, 61}, {63, 58}, {6, 61}});
+  const int bottom_entry = plant.arc_between(plant.index_of(6), plant.index_of(57));
+  const int top_entry = plant.arc_between(plant.index_of(63), plant.index_of(62));
+  for (int period = 0; period < 3; ++period) {
+    TrafficDecisions d = decisions_with_ranks({0.5, 0.5, 0.5});
+    flow.apply(fleet, d);
+    EXPECT_TRUE(closes(d.restrictions[1], top_entry)) << period;
+    EXPECT_EQ(closes(d.restrictions[2], bottom_entry), period >= 2) << period;
+    EXPECT_FALSE(closes(d.restrictions[0], bottom_entry)) << period;  // never against those inside
+    EXPECT_EQ(d.holder_ahead[1], 0) << period;
+  }
+  // An empty corridor turns to whoever has waited longest.
+  TrafficDecisions d = decisions_with_ranks({0.5, 0.5, 0.5});
+  flow.apply(fleet_of(plant, distances, {{7, 61}, {63, 58}, {6, 61}}), d);
+  EXPECT_FALSE(closes(d.restrictions[1], top_entry));
+  EXPECT_TRUE(closes(d.restrictions[2], bottom_entry));
+}
+
 }  // namespace
 }  // namespace agvroute

@@ -8,20 +8,13 @@
 #include "control/pibt.hpp"
 #include "control/simulator.hpp"
 #include "routing/candidates.hpp"
+#include "testing/small_plants.hpp"
 #include "util/errors.hpp"
 
 namespace agvroute {
 namespace {
 
-// A two-way corridor 0..8 with stations at both ends and a one-node pocket (9) beside node 4.
-Plant corridor_with_pocket() {
-  nlohmann::json doc = {{"name", "corridor"}, {"nodes", nlohmann::json::array()}, {"edges", nlohmann::json::array()}};
-  for (int i = 0; i < 9; ++i) doc["nodes"].push_back({{"id", i}, {"x", i}, {"y", 0}, {"station", i == 0 || i == 8}});
-  doc["nodes"].push_back({{"id", 9}, {"x", 4}, {"y", 1}});
-  for (int i = 0; i < 8; ++i) doc["edges"].push_back({{"from", i}, {"to", i + 1}, {"bidirectional", true}});
-  doc["edges"].push_back({{"from", 4}, {"to", 9}, {"bidirectional", true}});
-  return Plant::from_json(doc, "corridor");
-}
+using testkit::corridor_with_pocket;
 
 SimulationConfig head_on_config(Objective objective) {
   SimulationConfig config;
@@ -71,7 +64,10 @@ TEST(DeadlockAware, PaperSwitchIgnoresEveryDeadlockInput) {
   const auto& stations = plant.stations();
   std::vector<AgvPlanState> plain, decorated;
   for (int i = 0; i < 6; ++i) {
-    AgvPlanState s{stations[i], stations[(i + 5) % stations.size()], 2 * i};
+    AgvPlanState s;
+    s.node = stations[i];
+    s.goal = stations[(i + 5) % stations.size()];
+    s.after_goal = 2 * i;
     plain.push_back(s);
     s.stall_periods = 3 + i;
     s.rank = 0.1 * i;

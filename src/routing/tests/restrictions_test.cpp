@@ -1,0 +1,140 @@
+// The deadlock-aware problem's rules in build_problem (routing/candidates.hpp): what route
+// restrictions do to the candidate routes and their costs, evasion routes and sidings. Each test
+// names the rule it pins; each was checked to fail with its rule switched off or inverted.
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "routing/candidates.hpp"
+#include "testing/small_plants.hpp"
+
+namespace agvroute {
+namespace {
+
+bool contains(const std::vector<int>& values, int value) {
+  return std::find(values.begin(), values.end(), value) != values.end();
+}
+
+AgvPlanState at(const Plant& plant, int node, int goal) {
+  AgvPlanState s;
+  s.node = plant.index_of(node);
+  s.goal = goal >= 0 ? plant.index_of(goal) : -1;
+  return s;
+}
+
+const CandidateRoute* route_to(const std::vector<CandidateRoute>& group, std::vector<int> nodes) {
+  for (const CandidateRoute& route : group)
+    if (route.nodes == nodes) return &route;
+  return nullptr;
+}
+
+// siding_path: the nearest node off the path to keep clear, never through the node to avoid.
+// (Dropping the `avoid` check fails this test: checked.)
+TEST(SidingPath, NearestNodeOffThePathNeverThroughThePusher) {
+  const Plant plant = testkit::corridor_with_pocket();
+  auto idx = [&](std::vector<int> ids) {
+    for (int& v : ids) v = plant.index_of(v);
+    return ids;
+  };
+  // At 4, letting an AGV at 3 through to 8: the pocket.
+  EXPECT_EQ(siding_path(plant, plant.index_of(4), plant.index_of(3), idx({3, 4, 5, 6, 7, 8}), 12), idx({4, 9}));
+  // At 5, letting an AGV at 4 through to 6: on past 6 to 7, not back through 4 to the pocket.
+  EXPECT_EQ(siding_path(plant, plant.index_of(5), plant.index_of(4), idx({4, 5, 6}), 12), idx({5, 6, 7}));
+  // Out of reach: none.
+  EXPECT_TRUE(siding_path(plant, plant.index_of(5), plant.index_of(4), idx({4, 5, 6}), 1).empty());
+}
+
+// Evasion routes: a blocked AGV near a two-way road also gets routes that leave by its other
+// arcs, with their honest d*. (Switching evasion_routes off, or offering them to AGVs that are
+// not blocked, fails this test: checked.)
+TEST(EvasionRoutes, ABlockedAgvCanBackUpOrStepAside) {
+  const Plant plant = testkit::corridor_with_pocket();
+  const DistanceTable distances(plant);
+  std::vector<AgvPlanState> fleet{at(plant, 4, 8), at(plant, 5, -1)};
+  fleet[0].blocked = true;
+  const RoutingProblem problem = build_problem(plant, distances, fleet, CandidateOptions{});
+  const CandidateRoute* back = route_to(problem.routes[0], {4, 3, 2, 1});
+  const CandidateRoute* aside = route_to(problem.routes[0], {4, 9});
+  ASSERT_NE(back, nullptr);
+  ASSERT_NE(aside, nullptr);
+  EXPECT_EQ(back->cost, 7);   // d* from 1 to 8
+  EXPECT_EQ(aside->cost, 5);  // d* from 9 to 8
+  // Not blocked, not stalled: only the way to the goal.
+  fleet[0].blocked = false;
+  const RoutingProblem calm = build_problem(plant, distances, fleet, CandidateOptions{});
+  EXPECT_EQ(route_to(calm.routes[0], {4, 3}), nullptr);
+  EXPECT_EQ(route_to(calm.routes[0], {4, 9}), nullptr);
+  // An idle AGV in the way gets them too, and pays only idle_move_cost per arc.
+  std::vector<AgvPlanState> idle{at(plant, 3, 8), at(plant, 4, -1)};
+  idle[1].in_the_way = true;
+  const RoutingProblem pushed = build_problem(plant, distances, idle, CandidateOptions{});
+  const CandidateRoute* pocket = route_to(pushed.routes[1], {4, 9});
+  ASSERT_NE(pocket, nullptr);
+  EXPECT_EQ(pocket->cost, CandidateOptions{}.idle_move_cost);
+}
+
+// Closed arcs: no route takes one (it is cut before), and d* prices it in.
+TEST(RouteRestrictions, ClosedArcsCutRoutesAndCostTheirSurcharge) {
+  const Plant plant = testkit::corridor_with_pocket();
+  const DistanceTable distances(plant);
+  std::vector<AgvPlanState> fleet{at(plant, 2, 8)};
+  const int arc = plant.arc_between(plant.index_of(3), plant.index_of(4));
+  fleet[0].restrictions.closed_arcs = {{arc, 10}};
+  const RoutingProblem problem = build_problem(plant, distances, fleet, CandidateOptions{});
+  for (const CandidateRoute& route : problem.routes[0]) EXPECT_FALSE(contains(route.nodes, 4));
+  // Stay put at 2: 6 arcs to 8 plus the surcharge; one step to 3: 5 + 10. Costs are then
+  // shifted so the cheapest route costs 0.
+  const CandidateRoute* stay = route_to(problem.routes[0], {2});
+  const CandidateRoute* step = route_to(problem.routes[0], {2, 3});
+  ASSERT_NE(stay, nullptr);
+  ASSERT_NE(step, nullptr);
+  EXPECT_EQ(stay->cost - step->cost, 1);
+  EXPECT_EQ(std::min(stay->cost, step->cost), 0);
+  // The paper's objective ignores restrictions.
+  CandidateOptions paper;
+  paper.objective = Objective::paper;
+  const RoutingProblem plain = build_problem(plant, distances, fleet, paper);
+  EXPECT_NE(route_to(plain.routes[0], {2, 3, 4}), nullptr);
+}
+
+// No-stop nodes: no route ends on one, and waiting on one costs more than any way round.
+TEST(RouteRestrictions, NoStopNodesAreNeverAnEndAndWaitingOnOneIsWorst) {
+  const Plant plant = testkit::corridor_with_pocket();
+  const DistanceTable distances(plant);
+  std::vector<AgvPlanState> fleet{at(plant, 4, 0)};
+  fleet[0].restrictions.no_stop = {plant.index_of(4), plant.index_of(3)};
+  const RoutingProblem problem = build_problem(plant, distances, fleet, CandidateOptions{});
+  const auto& group = problem.routes[0];
+  for (std::size_t r = 1; r < group.size(); ++r) {
+    EXPECT_NE(group[r].nodes.back(), 3);
+    EXPECT_LT(group[r].cost, group[0].cost);
+  }
+}
+
+// Giving way: goal routes stop before the path to keep clear, ending on that path costs
+// in_the_way_cost more, and the AGV's weight drops to yield_weight. (Removing the surcharge or
+// the cut fails this test: checked.)
+TEST(RouteRestrictions, GivingWayCutsGoalRoutesAndChargesForStandingInTheWay) {
+  const Plant plant = testkit::corridor_with_pocket();
+  const DistanceTable distances(plant);
+  CandidateOptions options;
+  std::vector<AgvPlanState> fleet{at(plant, 4, 8), at(plant, 6, 0)};
+  RouteRestrictions& r = fleet[0].restrictions;
+  for (int v : {6, 5, 4, 3, 2, 1, 0}) r.keep_clear.push_back(plant.index_of(v));
+  r.pusher_node = plant.index_of(6);
+  r.give_way = true;
+  const RoutingProblem problem = build_problem(plant, distances, fleet, options);
+  const auto& group = problem.routes[0];
+  for (const CandidateRoute& route : group) EXPECT_FALSE(contains(route.nodes, 5));
+  const CandidateRoute* stay = route_to(group, {4});
+  const CandidateRoute* pocket = route_to(group, {4, 9});
+  ASSERT_NE(stay, nullptr);
+  ASSERT_NE(pocket, nullptr);
+  // 4 is on the path to keep clear, 9 is not: d* 4 vs 5 at weight yield_weight, + in_the_way_cost.
+  EXPECT_NEAR(stay->cost - pocket->cost, options.yield_weight * (4 - 5) + options.in_the_way_cost, 1e-12);
+  EXPECT_LT(pocket->cost, stay->cost);
+  EXPECT_EQ(route_weight(fleet[0], options), options.yield_weight);
+}
+
+}  // namespace
+}  // namespace agvroute

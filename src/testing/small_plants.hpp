@@ -1,0 +1,11 @@
+#pragma once
+// Tiny plants for tests whose rules are easiest to see on a few nodes.
+#include "plant/plant.hpp"
+
+namespace agvroute::testkit {
+
+// A two-way corridor 0 - 1 - ... - 8 with stations at both ends and a one-node pocket 9
+// beside node 4 (node id = index, x = id, y = 0; the pocket at (4, 1)).
+Plant corridor_with_pocket();
+
+}  // namespace agvroute::testkit
