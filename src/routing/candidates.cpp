@@ -316,7 +316,7 @@ RoutingProblem build_problem(const Plant& plant, const DistanceTable& distances,
       if (static_cast<int>(siding.size()) > options.horizon + 1) siding.resize(options.horizon + 1);
       if (siding.size() >= 2) routes.add(siding);
     }
-    const bool needs_a_way_out = true;
+    const bool needs_a_way_out = agv.goal >= 0 ? agv.blocked || agv.stall_periods > 0 : agv.in_the_way;
     if (near_two_way && options.evasion_routes && needs_a_way_out)
       for (const auto& path : evasion_paths(plant, distances, agv, occupied, options.horizon)) routes.add(path);
     problem.routes.push_back(

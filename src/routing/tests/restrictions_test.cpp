@@ -97,17 +97,23 @@ TEST(RouteRestrictions, ClosedArcsCutRoutesAndCostTheirSurcharge) {
   EXPECT_NE(route_to(plain.routes[0], {2, 3, 4}), nullptr);
 }
 
-// No-stop nodes: no route ends on one, and waiting on one costs more than any way round.
+// No-stop nodes: no route ends on one, and waiting on one costs more than any way round, even
+// for an idle AGV whose moves cost idle_move_cost each. (Removing the waiting cost fails this
+// test: checked.)
 TEST(RouteRestrictions, NoStopNodesAreNeverAnEndAndWaitingOnOneIsWorst) {
   const Plant plant = testkit::corridor_with_pocket();
   const DistanceTable distances(plant);
-  std::vector<AgvPlanState> fleet{at(plant, 4, 0)};
-  fleet[0].restrictions.no_stop = {plant.index_of(4), plant.index_of(3)};
-  const RoutingProblem problem = build_problem(plant, distances, fleet, CandidateOptions{});
-  const auto& group = problem.routes[0];
-  for (std::size_t r = 1; r < group.size(); ++r) {
-    EXPECT_NE(group[r].nodes.back(), 3);
-    EXPECT_LT(group[r].cost, group[0].cost);
+  for (int goal : {0, -1}) {
+    std::vector<AgvPlanState> fleet{at(plant, 4, goal)};
+    fleet[0].in_the_way = goal < 0;  // an idle AGV gets ways out only when it is in the way
+    fleet[0].restrictions.no_stop = {plant.index_of(4), plant.index_of(3)};
+    const RoutingProblem problem = build_problem(plant, distances, fleet, CandidateOptions{});
+    const auto& group = problem.routes[0];
+    ASSERT_GT(group.size(), 1u) << goal;
+    for (std::size_t r = 1; r < group.size(); ++r) {
+      EXPECT_NE(group[r].nodes.back(), 3) << goal;
+      EXPECT_LT(group[r].cost, group[0].cost) << goal;
+    }
   }
 }
 
