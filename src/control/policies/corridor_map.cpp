@@ -17,75 +17,90 @@ std::vector<int> neighbours_of(const Plant& plant, int v) {
 
 }  // namespace
 
-CorridorMap::CorridorMap(const Plant& plant) : corridor_(plant.num_nodes(), -1), position_(plant.num_nodes(), -1) {
-  const int n = plant.num_nodes();
-  std::vector<bool> lane(n, true);
-  for (int v = 0; v < n; ++v) {
+namespace {
+
+// Nodes with at most two neighbours, all over two-way roads.
+std::vector<bool> lane_nodes(const Plant& plant) {
+  std::vector<bool> lane(plant.num_nodes(), true);
+  for (int v = 0; v < plant.num_nodes(); ++v) {
     for (int a : plant.out_arcs(v))
       if (!plant.segment_is_two_way(plant.arc(a).segment)) lane[v] = false;
     for (int a : plant.in_arcs(v))
       if (!plant.segment_is_two_way(plant.arc(a).segment)) lane[v] = false;
     if (neighbours_of(plant, v).size() > 2) lane[v] = false;
   }
-  auto lane_neighbours = [&](int v) {
-    std::vector<int> result;
-    for (int w : neighbours_of(plant, v))
-      if (lane[w]) result.push_back(w);
-    return result;
-  };
-  auto outside_neighbours = [&](int v) {
-    std::vector<int> result;
-    for (int w : neighbours_of(plant, v))
-      if (!lane[w]) result.push_back(w);
-    return result;
-  };
-  for (int start = 0; start < n; ++start) {
-    if (!lane[start] || corridor_[start] >= 0) continue;
-    // Collect the chain, then walk it from an end that opens onto a junction.
-    std::vector<int> members{start}, stack{start};
-    std::vector<bool> seen(n, false);
-    seen[start] = true;
-    while (!stack.empty()) {
-      const int v = stack.back();
-      stack.pop_back();
-      for (int w : lane_neighbours(v))
-        if (!seen[w]) {
-          seen[w] = true;
-          members.push_back(w);
-          stack.push_back(w);
-        }
-    }
-    std::sort(members.begin(), members.end());
-    int first = -1;
-    for (int v : members)
-      if (lane_neighbours(v).size() <= 1 && !outside_neighbours(v).empty()) {
-        first = v;
-        break;
+  return lane;
+}
+
+std::vector<int> neighbours_where(const Plant& plant, int v, const std::vector<bool>& lane, bool on_lane) {
+  std::vector<int> result;
+  for (int w : neighbours_of(plant, v))
+    if (lane[w] == on_lane) result.push_back(w);
+  return result;
+}
+
+// The lane nodes linked to `start` through lane nodes, sorted. Chains are disjoint, so one
+// `seen` serves them all.
+std::vector<int> chain_members(const Plant& plant, int start, const std::vector<bool>& lane, std::vector<bool>& seen) {
+  std::vector<int> members{start}, stack{start};
+  seen[start] = true;
+  while (!stack.empty()) {
+    const int v = stack.back();
+    stack.pop_back();
+    for (int w : neighbours_where(plant, v, lane, true))
+      if (!seen[w]) {
+        seen[w] = true;
+        members.push_back(w);
+        stack.push_back(w);
       }
-    Corridor corridor;
-    if (first < 0) {  // a closed ring of lanes, or a lane cut off from the rest: no ends
-      corridor.nodes = members;
-    } else {
-      for (int v = first, previous = -1; v >= 0;) {
-        corridor.nodes.push_back(v);
-        int next = -1;
-        for (int w : lane_neighbours(v))
-          if (w != previous) next = w;
-        previous = v;
-        v = next;
-      }
+  }
+  std::sort(members.begin(), members.end());
+  return members;
+}
+
+// The chain in order, walked from an end that opens onto a junction, with its ends; a closed
+// ring of lanes, or a lane cut off from the rest, has no ends and keeps its sorted order.
+CorridorMap::Corridor ordered_corridor(const Plant& plant, const std::vector<int>& members,
+                                       const std::vector<bool>& lane) {
+  CorridorMap::Corridor corridor;
+  int first = -1;
+  for (int v : members)
+    if (neighbours_where(plant, v, lane, true).size() <= 1 && !neighbours_where(plant, v, lane, false).empty()) {
+      first = v;
+      break;
     }
+  if (first < 0) {
+    corridor.nodes = members;
+    return corridor;
+  }
+  for (int v = first, previous = -1; v >= 0;) {
+    corridor.nodes.push_back(v);
+    int next = -1;
+    for (int w : neighbours_where(plant, v, lane, true))
+      if (w != previous) next = w;
+    previous = v;
+    v = next;
+  }
+  std::vector<int> end_nodes{corridor.nodes.front()};
+  if (corridor.nodes.size() > 1) end_nodes.push_back(corridor.nodes.back());
+  for (int inside : end_nodes)
+    for (int outside : neighbours_where(plant, inside, lane, false))
+      corridor.ends.push_back({inside, outside, plant.arc_between(outside, inside), plant.arc_between(inside, outside)});
+  return corridor;
+}
+
+}  // namespace
+
+CorridorMap::CorridorMap(const Plant& plant) : corridor_(plant.num_nodes(), -1), position_(plant.num_nodes(), -1) {
+  const std::vector<bool> lane = lane_nodes(plant);
+  std::vector<bool> seen(plant.num_nodes(), false);
+  for (int start = 0; start < plant.num_nodes(); ++start) {
+    if (!lane[start] || seen[start]) continue;
+    Corridor corridor = ordered_corridor(plant, chain_members(plant, start, lane, seen), lane);
     const int id = static_cast<int>(corridors_.size());
     for (std::size_t k = 0; k < corridor.nodes.size(); ++k) {
       corridor_[corridor.nodes[k]] = id;
       position_[corridor.nodes[k]] = static_cast<int>(k);
-    }
-    if (first >= 0) {
-      std::vector<int> end_nodes{corridor.nodes.front()};
-      if (corridor.nodes.size() > 1) end_nodes.push_back(corridor.nodes.back());
-      for (int inside : end_nodes)
-        for (int outside : outside_neighbours(inside))
-          corridor.ends.push_back({inside, outside, plant.arc_between(outside, inside), plant.arc_between(inside, outside)});
     }
     corridors_.push_back(std::move(corridor));
   }

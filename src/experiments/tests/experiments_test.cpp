@@ -61,7 +61,7 @@ std::string without_wall_columns(const fs::path& path) {
   for (const auto& line : lines) {
     auto cells = split(line);
     for (std::size_t k = 0; k < cells.size() && k < header.size(); ++k)
-      if (header[k].find("wall") != std::string::npos && &line != &lines[0]) cells[k] = "*";
+      if (header[k].find("wall") != std::string::npos && &line != &lines[0]) cells[k].assign(1, '*');
     for (const auto& c : cells) out += c + ",";
     out += "\n";
   }

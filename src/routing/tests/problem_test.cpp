@@ -141,7 +141,9 @@ void expect_qubo_minima_are_milp_optima(const RoutingProblem& p) {
     for (auto& v : s) v = static_cast<std::int8_t>(2 * v - 1);
     ASSERT_NEAR(ising.energy(s), e, 1e-9);
     const Assignment a = from_variables(p, x);
-    if (is_feasible(p, a)) ASSERT_NEAR(e, objective(p, a), 1e-9) << "feasible energy must equal the objective";
+    if (is_feasible(p, a)) {
+      ASSERT_NEAR(e, objective(p, a), 1e-9) << "feasible energy must equal the objective";
+    }
     if (e < best - 1e-9) {
       best = e;
       minima.clear();
