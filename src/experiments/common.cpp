@@ -127,15 +127,17 @@ CsvRow run_on_problem(const SampledProblem& sampled, const std::string& solver, 
     return row;
   };
   CsvRow row = {cell(optimum.energy), cell(optimum.proven), cell(greedy_energy)};
-  if (solver == "exact") {
+  const SolverInfo& info = solver_info(solver);
+  if (info.kind == SolverKind::exact) {
     row.insert(row.end(), {cell(optimum.energy), cell(optimum.energy), "1", "0", cell(optimum.wall_us), "", "", "",
                            "", ""});
     return finish(row);
   }
-  if (solver == "greedy") {
-    const bool optimal = is_at_energy(greedy_energy, optimum.energy);
-    row.insert(row.end(), {cell(greedy_energy), cell(greedy_energy), optimal ? "1" : "0",
-                           optional_cell(relative(greedy_energy)), "", "", "", "", "", ""});
+  if (info.kind == SolverKind::heuristic) {
+    const double energy = objective(problem, make_solver(solver, {})->solve(problem, seed).assignment);
+    const bool optimal = is_at_energy(energy, optimum.energy);
+    row.insert(row.end(), {cell(energy), cell(energy), optimal ? "1" : "0", optional_cell(relative(energy)), "", "", "",
+                           "", "", ""});
     return finish(row);
   }
   SolverOptions options;

@@ -68,7 +68,7 @@ void run_table(const TableConfig& config, const RunContext& context) {
     for (const std::string& solver : config.solvers) {
       const std::uint64_t seed = stream_seed(context.seed, "table-run", run);
       jobs.push_back({run, solver, seed});
-      const bool annealer = solver != "greedy" && solver != "exact";
+      const bool annealer = solver_info(solver).kind == SolverKind::annealer;
       inputs.push_back({cell(run), solver, cell(config.agvs), cell(config.periods), cell(annealer ? config.reads : 0),
                         cell(seed)});
     }
