@@ -154,13 +154,42 @@ void Plant::finish(const std::string& source) {
     if (nodes_[i].station) stations_.push_back(i);
   if (stations_.size() < 2) fail_input(source, "a plant needs at least two station nodes");
 
-  // Every node must reach every station, or an AGV could be stranded with a task it cannot do.
-  DistanceTable distances(*this);
+  check_stations_reachable(source);
+}
+
+// Every node must reach every station, or an AGV could be stranded with a task it cannot do.
+// Linear: every node reaches every station exactly when every node reaches the first station
+// s0 (one backward search from s0) and s0 reaches every station (one forward search).
+void Plant::check_stations_reachable(const std::string& source) const {
+  const int n = num_nodes();
+  const int s0 = stations_.front();
+  auto search = [&](bool forward) {
+    std::vector<bool> seen(n, false);
+    std::vector<int> stack{s0};
+    seen[s0] = true;
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (int a : forward ? out_arcs_[v] : in_arcs_[v]) {
+        const int w = forward ? arcs_[a].to : arcs_[a].from;
+        if (!seen[w]) {
+          seen[w] = true;
+          stack.push_back(w);
+        }
+      }
+    }
+    return seen;
+  };
+  const std::vector<bool> reaches_s0 = search(false);
+  for (int v = 0; v < n; ++v)
+    if (!reaches_s0[v])
+      fail_input(source, "node " + std::to_string(nodes_[v].id) + ": station " + std::to_string(nodes_[s0].id) +
+                             " cannot be reached from it");
+  const std::vector<bool> from_s0 = search(true);
   for (int s : stations_)
-    for (int v = 0; v < n; ++v)
-      if (distances.to_station(v, s) >= DistanceTable::kUnreachable)
-        fail_input(source, "node " + std::to_string(nodes_[v].id) + ": station " +
-                               std::to_string(nodes_[s].id) + " cannot be reached from it");
+    if (!from_s0[s])
+      fail_input(source, "node " + std::to_string(nodes_[s0].id) + ": station " + std::to_string(nodes_[s].id) +
+                             " cannot be reached from it");
 }
 
 Plant Plant::load(const std::filesystem::path& path) {

@@ -61,6 +61,7 @@ class Plant {
 
  private:
   void finish(const std::string& source);  // adjacency, segments, checks
+  void check_stations_reachable(const std::string& source) const;
 
   std::string name_;
   std::vector<Node> nodes_;
