@@ -6,13 +6,23 @@
 //   {"name": "demo",
 //    "nodes": [{"id": 0, "x": 0, "y": 0}, {"id": 1, "x": 3, "y": 0, "station": true}],
 //    "edges": [{"from": 0, "to": 1, "length": 3, "bidirectional": true}]}
-// An edge of length L > 1 (whole metres) becomes L unit arcs through L-1 new mid-point nodes,
-// whose ids continue after the largest id in the file. A bidirectional edge is one physical
-// road with an arc each way; two one-way edges between the same nodes in opposite
+// Node ids are integers in 0..2^31-1 or non-empty strings ("Point-0001", "w0_0"); edges and
+// task files name nodes by the same ids. An id is identified by its text (a string as it is,
+// an integer in decimal), so 1 and "1" are the same id and may not both appear; a command
+// line's "1" names either.
+// An edge of length L > 1 (whole metres) becomes L unit arcs through L-1 new mid-point nodes.
+// When every id is an integer, the mid-points' ids continue after the largest id in the file;
+// otherwise mid-point m of the edge from A to B is named "A~B/m". A bidirectional edge is one
+// physical road with an arc each way; two one-way edges between the same nodes in opposite
 // directions are also taken as one road (AGVs cannot pass each other on it).
+// Limits: at most kMaxNodes nodes after subdivision (checked before any is made), coordinates
+// finite with magnitude at most 1e9 m.
+#include <atomic>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -20,7 +30,9 @@
 namespace agvroute {
 
 struct Node {
-  int id = 0;  // the id users see in files and traces
+  // The node's number, which the engine (routes, tasks, positions) carries: the node's id in
+  // a plant whose ids are all integers, its index otherwise. Plant::id_json gives the id.
+  int id = 0;
   double x = 0, y = 0;
   bool station = false;
   bool midpoint = false;  // created by splitting a long edge
@@ -31,8 +43,14 @@ struct Arc {
   int segment = 0;       // physical road segment; shared by the two arcs of a two-way road
 };
 
+// Number -> id, for plants with string ids (where a node's number is its index).
+using NodeIdTable = std::vector<nlohmann::json>;
+
 class Plant {
  public:
+  static constexpr int kMaxNodes = 2'000'000;        // after subdivision
+  static constexpr long long kMaxIntegerId = 2147483647;  // 2^31 - 1
+
   // Builds and validates a plant from its JSON form. `source` names the file in errors.
   static Plant from_json(const nlohmann::json& doc, const std::string& source);
   static Plant load(const std::filesystem::path& path);
@@ -52,15 +70,28 @@ class Plant {
   const std::vector<int>& out_arcs(int node) const { return out_arcs_[node]; }
   const std::vector<int>& in_arcs(int node) const { return in_arcs_[node]; }
   const std::vector<int>& stations() const { return stations_; }  // node indices
-  // Node index of a user id, or -1.
-  int index_of(int id) const;
+
+  // Whether some id in the file is a string (node numbers are then indices).
+  bool has_string_ids() const { return ids_ != nullptr; }
+  // A node's id as users see it (an integer or a string), and as text.
+  nlohmann::json id_json(int index) const;
+  std::string id_text(int index) const;
+  // Node index of a number (Node::id), or -1.
+  int index_of(int number) const;
+  // Node index of an id given by a user: a JSON integer or string, or text (a command line's)
+  // equal to an id's text; -1 if there is none.
+  int find(const nlohmann::json& id) const;
+  int find_text(std::string_view text) const;
+  // Number -> id for outputs; null when the numbers are the ids.
+  std::shared_ptr<const NodeIdTable> id_table() const { return ids_; }
+
   // The arc from u to v (node indices), or -1.
   int arc_between(int u, int v) const;
   // Whether the segment is a two-way road (has an arc each way).
   bool segment_is_two_way(int segment) const { return segment_two_way_[segment]; }
 
  private:
-  void finish(const std::string& source);  // adjacency, segments, checks
+  void finish(const std::string& source);  // index, adjacency, segments, checks
   void check_stations_reachable(const std::string& source) const;
 
   std::string name_;
@@ -68,24 +99,49 @@ class Plant {
   std::vector<Arc> arcs_;
   std::vector<std::vector<int>> out_arcs_, in_arcs_;
   std::vector<int> stations_;
-  std::vector<int> id_to_index_;  // dense map over [0, max id]
+  std::shared_ptr<const NodeIdTable> ids_;             // string-id plants only
+  std::unordered_map<std::string, int> index_of_text_;  // string-id plants only
+  std::vector<int> dense_index_;                       // integer ids: number -> index, when compact
+  std::unordered_map<int, int> sparse_index_;          // integer ids: otherwise
   int num_segments_ = 0;
   std::vector<bool> segment_two_way_;
 };
 
-// Shortest-path distances (in arcs) *to* every station, by one reverse breadth-first search
-// per station, computed once per plant.
+// Shortest-path distances (in arcs) to a goal node, computed lazily: the row of a goal (its
+// distance from every node, by one backward breadth-first search) is made the first time
+// that goal is asked for and kept, as in the distance table of LaCAM (K. Okumura, "LaCAM:
+// Search-Based Algorithm for Quick Multi-Agent Pathfinding", AAAI 2023). The answers do not
+// depend on the order of the questions. Safe to query from several threads at once: a row is
+// published through an atomic pointer after it is filled under a mutex.
 class DistanceTable {
  public:
   explicit DistanceTable(const Plant& plant);
+  ~DistanceTable();
+  DistanceTable(const DistanceTable&) = delete;
+  DistanceTable& operator=(const DistanceTable&) = delete;
+
   static constexpr int kUnreachable = 1 << 29;
-  // Distance from node `from` to station node `station` (node indices).
-  int to_station(int from, int station) const { return table_[slot_[station]][from]; }
-  bool is_station(int node) const { return slot_[node] >= 0; }
+  // Distance from node `from` to node `goal` (node indices), kUnreachable if there is no path.
+  int distance(int from, int goal) const { return row(goal)[from]; }
+  int to_station(int from, int station) const { return distance(from, station); }  // the older name
+  bool is_station(int node) const { return station_[node]; }
+  // The whole row of a goal: row(goal)[v] is the distance from v.
+  const int* row(int goal) const {
+    const int* r = row_[goal].load(std::memory_order_acquire);
+    return r != nullptr ? r : fill(goal);
+  }
+  // Rows made so far.
+  int rows_filled() const;
 
  private:
-  std::vector<int> slot_;  // node index -> row in table_, -1 for non-stations
-  std::vector<std::vector<int>> table_;
+  const int* fill(int goal) const;
+
+  int num_nodes_ = 0;
+  std::vector<int> in_begin_, in_from_;  // reverse adjacency, compressed
+  std::vector<bool> station_;
+  std::unique_ptr<std::atomic<const int*>[]> row_;  // null until filled
+  struct Storage;                                    // the rows, and the mutex filling them
+  std::unique_ptr<Storage> storage_;
 };
 
 }  // namespace agvroute

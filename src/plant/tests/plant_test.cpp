@@ -1,3 +1,5 @@
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "plant/plant.hpp"
@@ -72,7 +74,7 @@ TEST(Plant, DefaultPlantIsAStronglyConnectedOneWayFactory) {
 TEST(PlantErrors, EachBadInputNamesTheItem) {
   json doc = two_station_plant();
   doc["nodes"][1]["id"] = 0;
-  EXPECT_EQ(error_of(doc), "test.json: nodes[1]: duplicate node id 0");
+  EXPECT_EQ(error_of(doc), "test.json: nodes[1]: duplicate node id 0 (also nodes[0])");
 
   doc = two_station_plant();
   doc["edges"][0]["to"] = 9;
@@ -91,6 +93,43 @@ TEST(PlantErrors, EachBadInputNamesTheItem) {
   EXPECT_EQ(error_of(doc), "test.json: edges[0]: \"length\" must be a whole number, got 1.5");
 
   doc = two_station_plant();
+  doc["edges"][0]["length"] = 4294967299LL;  // 2^32 + 3: refused, not wrapped to 3
+  EXPECT_NE(error_of(doc).find("edges[0]: \"length\" 4294967299 is more than the limit"), std::string::npos);
+
+  doc = two_station_plant();
+  doc["edges"][0]["length"] = 100000000;  // 1e8 mid-points: refused before any is made
+  EXPECT_NE(error_of(doc).find("edges[0]: \"length\" 100000000 is more than the limit"), std::string::npos);
+
+  doc = two_station_plant();
+  doc["edges"][0]["to"] = "5";  // the text of an integer id names it
+  EXPECT_EQ(error_of(doc), "");
+
+  doc = two_station_plant();
+  doc["nodes"][1]["id"] = "0";  // 0 and "0" are the same id
+  EXPECT_EQ(error_of(doc), "test.json: nodes[1]: duplicate node id 0 (also nodes[0])");
+
+  doc = two_station_plant();
+  doc["nodes"][1]["id"] = 4294967296LL;
+  EXPECT_NE(error_of(doc).find("nodes[1]: \"id\" must be a whole number in 0..2147483647"), std::string::npos);
+
+  doc = two_station_plant();
+  doc["nodes"][1]["id"] = -1;
+  EXPECT_NE(error_of(doc).find("nodes[1]: \"id\" must be a whole number in 0..2147483647"), std::string::npos);
+
+  doc = two_station_plant();
+  doc["nodes"][1]["id"] = 2147483647;  // the largest id, but its mid-points would pass it
+  doc["edges"][0]["to"] = 2147483647;
+  EXPECT_NE(error_of(doc).find("edges[0]: mid-point ids would pass 2147483647"), std::string::npos);
+
+  doc = two_station_plant();
+  doc["nodes"][1]["id"] = "";
+  EXPECT_EQ(error_of(doc), "test.json: nodes[1]: \"id\" must not be the empty string");
+
+  doc = two_station_plant();
+  doc["nodes"][0]["x"] = 1e300;
+  EXPECT_NE(error_of(doc).find("nodes[0]: \"x\" must be a number of metres in -1e9..1e9"), std::string::npos);
+
+  doc = two_station_plant();
   doc["edges"][0].erase("bidirectional");  // one-way: station 0 cannot be reached from 5
   EXPECT_NE(error_of(doc).find("node 5: station 0 cannot be reached from it"), std::string::npos);
 
@@ -105,4 +144,150 @@ TEST(PlantErrors, EachBadInputNamesTheItem) {
   doc = two_station_plant();
   doc["nodes"][0].erase("x");
   EXPECT_EQ(error_of(doc), "test.json: nodes[0]: missing \"x\"");
+}
+
+namespace {
+
+json named_plant() {
+  return json::parse(R"({"name": "named",
+    "nodes": [{"id": "Point-0001", "x": 0, "y": 0, "station": true},
+              {"id": "w0_0", "x": 2, "y": 0},
+              {"id": 7, "x": 2, "y": 2, "station": true}],
+    "edges": [{"from": "Point-0001", "to": "w0_0", "length": 2, "bidirectional": true},
+              {"from": "w0_0", "to": 7, "bidirectional": true}]})");
+}
+
+}  // namespace
+
+TEST(PlantIds, StringIdsAreKeptAndMidpointsGetDerivedNames) {
+  const Plant plant = Plant::from_json(named_plant(), "named.json");
+  ASSERT_TRUE(plant.has_string_ids());
+  ASSERT_EQ(plant.num_nodes(), 4);
+  EXPECT_EQ(plant.id_json(0), "Point-0001");
+  EXPECT_EQ(plant.id_json(2), 7);  // integers stay integers
+  EXPECT_TRUE(plant.id_json(2).is_number_integer());
+  EXPECT_EQ(plant.id_json(3), "Point-0001~w0_0/1");
+  EXPECT_TRUE(plant.node(3).midpoint);
+  for (int v = 0; v < plant.num_nodes(); ++v) {
+    EXPECT_EQ(plant.node(v).id, v);  // numbers are indices
+    EXPECT_EQ(plant.index_of(plant.node(v).id), v);
+    EXPECT_EQ(plant.find(plant.id_json(v)), v);
+    EXPECT_EQ(plant.find_text(plant.id_text(v)), v);
+  }
+  EXPECT_EQ(plant.find(json("7")), 2);  // the text of an integer id names it
+  EXPECT_EQ(plant.find_text("7"), 2);
+  EXPECT_EQ(plant.find(json("w0_1")), -1);
+  EXPECT_EQ(plant.find(json(3)), -1);  // numbers are not ids here
+  const auto table = plant.id_table();
+  ASSERT_NE(table, nullptr);
+  EXPECT_EQ((*table)[1], "w0_0");
+
+  // The effective plant keeps the ids, and loads again to the same plant.
+  const json doc = plant.to_json();
+  EXPECT_EQ(doc["nodes"][0]["id"], "Point-0001");
+  EXPECT_EQ(doc["nodes"][2]["id"], 7);
+  EXPECT_EQ(doc["nodes"][3]["id"], "Point-0001~w0_0/1");
+  const Plant again = Plant::from_json(doc, "again.json");
+  EXPECT_EQ(again.to_json(), doc);
+  const DistanceTable d(plant);
+  EXPECT_EQ(d.distance(plant.find(json("Point-0001")), plant.find(json(7))), 3);
+}
+
+TEST(PlantIds, IntegerIdPlantsKeepTheirNumbering) {
+  const Plant plant = Plant::from_json(two_station_plant(), "test.json");
+  EXPECT_FALSE(plant.has_string_ids());
+  EXPECT_EQ(plant.id_table(), nullptr);
+  EXPECT_EQ(plant.id_json(1), 5);
+  EXPECT_EQ(plant.id_json(4), 8);
+  EXPECT_EQ(plant.to_json()["nodes"][4]["id"], 8);
+  EXPECT_EQ(plant.find_text("05"), -1);  // not the canonical text of 5
+  EXPECT_EQ(plant.find_text("5"), 1);
+  EXPECT_EQ(plant.find(json(5.0)), 1);
+  EXPECT_EQ(plant.index_of(9), -1);
+  EXPECT_EQ(plant.index_of(-3), -1);
+}
+
+TEST(PlantIds, LargeSparseIdsLoadWithoutAHugeTable) {
+  json doc = two_station_plant();
+  doc["nodes"][1]["id"] = 999999999;
+  doc["edges"][0]["to"] = 999999999;
+  const Plant plant = Plant::from_json(doc, "test.json");
+  EXPECT_EQ(plant.index_of(999999999), 1);
+  EXPECT_EQ(plant.node(2).id, 1000000000);  // mid-points continue after the largest id
+  EXPECT_EQ(plant.index_of(1000000002), 4);
+  EXPECT_EQ(plant.index_of(5), -1);
+}
+
+TEST(PlantIds, DerivedNameThatIsAlreadyAnIdIsRefused) {
+  json doc = named_plant();
+  doc["nodes"].push_back({{"id", "Point-0001~w0_0/1"}, {"x", 9}, {"y", 9}});
+  EXPECT_NE(error_of(doc).find("test.json: edges[0]: mid-point id \"Point-0001~w0_0/1\" is already the id"),
+            std::string::npos);
+  doc = named_plant();
+  doc["nodes"][2]["id"] = "Point-0001";
+  doc["edges"][1]["to"] = "Point-0001";
+  EXPECT_EQ(error_of(doc), "test.json: nodes[2]: duplicate node id Point-0001 (also nodes[0])");
+  doc = named_plant();
+  doc["edges"][1]["to"] = "nowhere";
+  EXPECT_EQ(error_of(doc), "test.json: edges[1]: unknown node id \"nowhere\"");
+}
+
+TEST(PlantReachability, NamesANodeThatCannotReachTheStations) {
+  // A ring 0 -> 1 -> 2 -> 0 of stations and a dead end 3 hanging off 1.
+  const json doc = json::parse(R"({"nodes": [{"id": 0, "x": 0, "y": 0, "station": true},
+      {"id": 1, "x": 1, "y": 0, "station": true}, {"id": 2, "x": 1, "y": 1}, {"id": 3, "x": 2, "y": 0}],
+    "edges": [{"from": 0, "to": 1}, {"from": 1, "to": 2}, {"from": 2, "to": 0}, {"from": 1, "to": 3}]})");
+  EXPECT_EQ(error_of(doc), "test.json: node 3: station 0 cannot be reached from it");
+  // Station 1 only reachable by a one-way arc that leaves the ring: s0 = 0 reaches 1? No.
+  const json lonely = json::parse(R"({"nodes": [{"id": 0, "x": 0, "y": 0, "station": true},
+      {"id": 1, "x": 1, "y": 0}, {"id": 2, "x": 2, "y": 0, "station": true}],
+    "edges": [{"from": 0, "to": 1, "bidirectional": true}, {"from": 2, "to": 1}]})");
+  EXPECT_EQ(error_of(lonely), "test.json: node 0: station 2 cannot be reached from it");
+}
+
+TEST(DistanceTable, FillsRowsLazilyAndAnswersForAnyGoal) {
+  const Plant plant = Plant::default_plant();
+  const DistanceTable lazy(plant);
+  EXPECT_EQ(lazy.rows_filled(), 0);  // nothing until asked
+  const int s = plant.stations()[3];
+  const int far = plant.num_nodes() - 1;  // any node may be a goal
+  // Reference: forward breadth-first search from every node (the other direction).
+  auto forward = [&](int from) {
+    std::vector<int> dist(plant.num_nodes(), DistanceTable::kUnreachable);
+    std::vector<int> queue{from};
+    dist[from] = 0;
+    for (std::size_t h = 0; h < queue.size(); ++h)
+      for (int a : plant.out_arcs(queue[h]))
+        if (dist[plant.arc(a).to] == DistanceTable::kUnreachable) {
+          dist[plant.arc(a).to] = dist[queue[h]] + 1;
+          queue.push_back(plant.arc(a).to);
+        }
+    return dist;
+  };
+  for (int v = 0; v < plant.num_nodes(); ++v) {
+    const std::vector<int> d = forward(v);
+    EXPECT_EQ(lazy.to_station(v, s), d[s]);
+    EXPECT_EQ(lazy.distance(v, far), d[far]);
+  }
+  EXPECT_EQ(lazy.rows_filled(), 2);  // one row per goal asked for, kept
+  EXPECT_TRUE(lazy.is_station(s));
+  EXPECT_EQ(lazy.is_station(far), plant.node(far).station);
+}
+
+TEST(DistanceTable, ConcurrentFirstQueriesAgree) {
+  const Plant plant = Plant::default_plant();
+  const DistanceTable shared(plant), alone(plant);
+  std::vector<long> sums(4, 0);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k)
+    threads.emplace_back([&, k] {
+      for (int goal = 0; goal < plant.num_nodes(); ++goal)
+        for (int v = 0; v < plant.num_nodes(); v += 7) sums[k] += shared.distance(v, goal);
+    });
+  for (auto& t : threads) t.join();
+  long expected = 0;
+  for (int goal = 0; goal < plant.num_nodes(); ++goal)
+    for (int v = 0; v < plant.num_nodes(); v += 7) expected += alone.distance(v, goal);
+  for (long sum : sums) EXPECT_EQ(sum, expected);
+  EXPECT_EQ(shared.rows_filled(), plant.num_nodes());
 }
