@@ -32,6 +32,11 @@ nlohmann::json read_json_file(const std::filesystem::path& path) {
     }
     fail_input(path.string(), "malformed JSON at line " + std::to_string(line) + ", column " +
                                   std::to_string(column));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond the range of a double, e.g. 1e400 ("number overflow parsing '1e400'").
+    const std::string what = e.what();
+    const std::size_t cut = what.find("] ");
+    fail_input(path.string(), "malformed JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
   }
 }
 
