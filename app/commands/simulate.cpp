@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "control/pibt.hpp"
 #include "control/simulator.hpp"
+#include "util/errors.hpp"
 #include "util/files.hpp"
 #include "util/progress.hpp"
 
@@ -16,7 +17,7 @@ namespace {
 
 struct SimulateFlags {
   std::string plant_file, tasks_file, out_dir, dump_dir, solver = "greedy";
-  std::vector<int> starts;
+  std::vector<std::string> starts;  // node ids as text, resolved on the plant
   SimulationConfig config;
   SolverOptions solver_options;
 };
@@ -24,7 +25,11 @@ struct SimulateFlags {
 void run_simulate(const SimulateFlags& flags) {
   const Plant plant = flags.plant_file.empty() ? Plant::default_plant() : Plant::load(flags.plant_file);
   SimulationConfig config = flags.config;
-  config.start_nodes = flags.starts;
+  for (const std::string& id : flags.starts) {
+    const int index = plant.find_text(id);
+    if (index < 0) fail_input("--starts", fmt::format("unknown node id {}", id));
+    config.start_nodes.push_back(plant.node(index).id);
+  }
   if (!flags.tasks_file.empty()) config.tasks = load_tasks(flags.tasks_file, plant);
   if (!flags.dump_dir.empty()) config.dump_problems = flags.dump_dir;
   auto solver = make_controller(flags.solver, flags.solver_options);
@@ -113,7 +118,7 @@ void add_simulate_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--tasks", flags->tasks_file, "task file (JSON); default: drawn from the seed")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--starts", flags->starts, "start node ids, one per AGV; default: drawn from the seed")
+  cmd->add_option("--starts", flags->starts, "start node ids (integers or strings, comma-separated), one per AGV; default: drawn from the seed")
       ->delimiter(',');
   cmd->add_option("--out", flags->out_dir, "write summary.json, trace.json and plant.json here");
   cmd->add_option("--dump-problems", flags->dump_dir, "write every period's problem as NNNNNN.json and .lp here");

@@ -30,10 +30,10 @@ ReplayReport replay_trace(const Plant& plant, const nlohmann::json& trace) {
   std::vector<std::vector<int>> at;  // node indices
   for (const auto& row : positions) {
     std::vector<int> step;
-    for (int id : row.get<std::vector<int>>()) {
-      const int index = plant.index_of(id);
+    for (const auto& id : row) {
+      const int index = plant.find(id);
       if (index < 0) {
-        report.errors.push_back(fmt::format("unknown node id {} in positions", id));
+        report.errors.push_back(fmt::format("unknown node id {} in positions", id.dump()));
         return report;
       }
       step.push_back(index);
@@ -52,8 +52,7 @@ ReplayReport replay_trace(const Plant& plant, const nlohmann::json& trace) {
 
   std::map<int, std::pair<int, int>> task_nodes;  // id -> (pickup, dropoff) node indices
   for (const auto& task : trace.at("tasks"))
-    task_nodes[task.at("id").get<int>()] = {plant.index_of(task.at("pickup").get<int>()),
-                                            plant.index_of(task.at("dropoff").get<int>())};
+    task_nodes[task.at("id").get<int>()] = {plant.find(task.at("pickup")), plant.find(task.at("dropoff"))};
   // Walk each AGV's positions through the tasks it was handed, in order: it picks up at the
   // first visit of the pick-up after being assigned, and completes at the first visit of the
   // drop-off after that. Then compare with the events the simulator wrote.

@@ -1,6 +1,7 @@
 #include "control/simulator.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <chrono>
 #include <numeric>
 
@@ -31,14 +32,22 @@ std::vector<Task> load_tasks(const std::filesystem::path& path, const Plant& pla
   for (std::size_t k = 0; k < list->size(); ++k) {
     const std::string where = fmt::format("{}: tasks[{}]", source, k);
     const auto& item = (*list)[k];
-    if (!item.is_object() || !item.contains("pickup") || !item.contains("dropoff") ||
-        !item["pickup"].is_number_integer() || !item["dropoff"].is_number_integer())
-      fail_input(where, "needs whole-number \"pickup\" and \"dropoff\" node ids");
-    Task task{item.value("id", static_cast<int>(k)), item["pickup"].get<int>(), item["dropoff"].get<int>()};
-    for (int id : {task.pickup, task.dropoff}) {
-      const int index = plant.index_of(id);
-      if (index < 0) fail_input(where, fmt::format("unknown node id {}", id));
-      if (!plant.node(index).station) fail_input(where, fmt::format("node {} is not a station", id));
+    if (!item.is_object() || !item.contains("pickup") || !item.contains("dropoff"))
+      fail_input(where, "needs \"pickup\" and \"dropoff\" node ids");
+    const auto id = item.find("id");
+    if (id != item.end() &&
+        (!id->is_number_integer() || (id->is_number_unsigned() ? id->get<std::uint64_t>() > INT_MAX
+                                                               : id->get<std::int64_t>() < INT_MIN)))
+      fail_input(where, fmt::format("\"id\" must be a whole number in {}..{}, got {}", INT_MIN, INT_MAX, id->dump()));
+    Task task{id == item.end() ? static_cast<int>(k) : id->get<int>(), 0, 0};
+    for (const char* key : {"pickup", "dropoff"}) {
+      const nlohmann::json& node = item[key];
+      if (!node.is_string() && !node.is_number_integer())
+        fail_input(where, fmt::format("\"{}\" must be a node id (a whole number or a string), got {}", key, node.dump()));
+      const int index = plant.find(node);
+      if (index < 0) fail_input(where, fmt::format("unknown node id {}", node.dump()));
+      if (!plant.node(index).station) fail_input(where, fmt::format("node {} is not a station", plant.id_text(index)));
+      (key[0] == 'p' ? task.pickup : task.dropoff) = plant.node(index).id;
     }
     if (task.pickup == task.dropoff) fail_input(where, "pick-up and drop-off are the same station");
     tasks.push_back(task);
@@ -58,7 +67,7 @@ std::vector<int> choose_start_nodes(const Plant& plant, const SimulationConfig& 
       const int index = plant.index_of(id);
       if (index < 0) fail_input("--starts", fmt::format("unknown node id {}", id));
       if (std::find(starts.begin(), starts.end(), index) != starts.end())
-        fail_input("--starts", fmt::format("node {} is given twice", id));
+        fail_input("--starts", fmt::format("node {} is given twice", plant.id_text(index)));
       starts.push_back(index);
     }
     return starts;
@@ -130,6 +139,7 @@ SimulationResult simulate(const Plant& plant, Solver& solver, const SimulationCo
   SimulationResult result;
   result.solver = solver.name();
   result.config = config;
+  result.node_ids = plant.id_table();
   TaskSource source(plant, config);
   const int horizon = config.candidates.horizon;
   const bool step_planner = dynamic_cast<PibtSolver*>(&solver) != nullptr;
@@ -369,8 +379,16 @@ nlohmann::json summary_json(const SimulationResult& r) {
 }
 
 nlohmann::json trace_json(const SimulationResult& r) {
+  // Node numbers as ids: the same for integer-id plants, looked up for string-id ones.
+  auto id = [&](int number) { return r.node_ids ? (*r.node_ids)[number] : nlohmann::json(number); };
+  nlohmann::json positions = nlohmann::json::array();
+  for (const auto& step : r.positions) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int number : step) row.push_back(id(number));
+    positions.push_back(std::move(row));
+  }
   nlohmann::json tasks = nlohmann::json::array();
-  for (const Task& t : r.tasks_used) tasks.push_back({{"id", t.id}, {"pickup", t.pickup}, {"dropoff", t.dropoff}});
+  for (const Task& t : r.tasks_used) tasks.push_back({{"id", t.id}, {"pickup", id(t.pickup)}, {"dropoff", id(t.dropoff)}});
   nlohmann::json events = nlohmann::json::array();
   for (const Event& e : r.events) events.push_back({{"t", e.t}, {"agv", e.agv}, {"type", e.type}, {"task", e.task}});
   nlohmann::json marks = nlohmann::json::array();
@@ -379,7 +397,7 @@ nlohmann::json trace_json(const SimulationResult& r) {
   return {{"format", "agvroute-trace/1"},
           {"step_seconds", 1.0 / r.config.speed_mps},
           {"horizon", r.config.candidates.horizon},
-          {"positions", r.positions},
+          {"positions", positions},
           {"tasks", tasks},
           {"events", events},
           {"deadlock_periods", marks}};

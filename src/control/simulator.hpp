@@ -30,11 +30,12 @@ namespace agvroute {
 
 struct Task {
   int id = 0;
-  int pickup = 0, dropoff = 0;  // node ids
+  int pickup = 0, dropoff = 0;  // node numbers (Node::id)
 };
 
 // Task file (JSON): {"tasks": [{"pickup": 3, "dropoff": 17}, ...]} or a bare list of such
-// objects; "id" is optional (defaults to the position in the list). Both must be stations.
+// objects; "id" is optional (defaults to the position in the list). Pick-up and drop-off are
+// node ids as in the plant (integers or strings); both must be stations.
 std::vector<Task> load_tasks(const std::filesystem::path& path, const Plant& plant);
 
 struct SimulationConfig {
@@ -43,7 +44,7 @@ struct SimulationConfig {
   CandidateOptions candidates;
   std::uint64_t seed = 1;
   double speed_mps = 0.5;           // one 1 m arc per 1/speed seconds
-  std::vector<int> start_nodes;     // node ids; empty = distinct nodes drawn from the seed
+  std::vector<int> start_nodes;     // node numbers (Node::id); empty = distinct nodes drawn from the seed
   std::optional<std::vector<Task>> tasks;  // empty = an endless list drawn from the seed
   std::filesystem::path dump_problems;     // empty = do not dump
   int deadlock_wait = 5;  // periods on a chain into a cycle or a parked AGV that make a deadlock
@@ -74,7 +75,8 @@ struct SimulationResult {
   std::vector<DeadlockMark> deadlock_periods;
   std::vector<double> solve_ms;   // per period
   std::vector<int> problem_sizes; // candidate routes per period
-  std::vector<std::vector<int>> positions;  // node ids, t = 0 .. iterations * horizon
+  std::vector<std::vector<int>> positions;  // node numbers (Node::id), t = 0 .. iterations * horizon
+  std::shared_ptr<const NodeIdTable> node_ids;  // number -> id for string-id plants, else null
   std::vector<Task> tasks_used;
   std::vector<Event> events;
 };

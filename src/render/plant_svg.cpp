@@ -152,7 +152,7 @@ std::string plant_svg(const Plant& plant, const SvgOptions& options) {
     for (int v = 0; v < plant.num_nodes(); ++v) {
       const double offset = node_extent(plant, v) * s * 0.8;
       out += fmt::format("<text class=\"label\" x=\"{}\" y=\"{}\">{}</text>\n", number(layout.x[v] + offset),
-                         number(layout.y[v] - offset), plant.node(v).id);
+                         number(layout.y[v] - offset), xml_escape(plant.id_text(v)));
     }
     out += "</g>\n";
   }

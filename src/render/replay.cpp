@@ -32,9 +32,10 @@ int integer_at(const json& object, const char* key, const std::string& file, con
 }
 
 int node_index(const Plant& plant, const json& id, const std::string& file, const std::string& where) {
-  if (!id.is_number_integer()) fail_input(file, where + ": node ids must be integers");
-  const int index = plant.index_of(id.get<int>());
-  if (index < 0) fail_input(file, fmt::format("{}: node id {} is not in plant.json", where, id.get<int>()));
+  if (!id.is_number_integer() && !id.is_string())
+    fail_input(file, where + ": node ids must be whole numbers or strings");
+  const int index = plant.find(id);
+  if (index < 0) fail_input(file, fmt::format("{}: node id {} is not in plant.json", where, id.dump()));
   return index;
 }
 
@@ -56,7 +57,7 @@ std::vector<std::vector<int>> read_positions(const Plant& plant, const json& tra
         const int before = positions.back()[i];
         if (before != step.back() && plant.arc_between(before, step.back()) < 0)
           fail_input(file, fmt::format("{}[{}]: AGV {} moves from node {} to node {} along no arc of plant.json", where,
-                                       i, i, plant.node(before).id, plant.node(step.back()).id));
+                                       i, i, plant.id_text(before), plant.id_text(step.back())));
       }
     }
     positions.push_back(std::move(step));
@@ -193,7 +194,7 @@ std::string replay_html(const Replay& replay) {
   for (int v = 0; v < plant.num_nodes(); ++v) {
     node_xy.push_back(tenth(layout.x[v]));
     node_xy.push_back(tenth(layout.y[v]));
-    node_ids.push_back(plant.node(v).id);
+    node_ids.push_back(plant.id_json(v));
   }
   for (const Arc& arc : plant.arcs()) {
     arcs.push_back(arc.from);

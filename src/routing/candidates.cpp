@@ -289,6 +289,7 @@ RoutingProblem build_problem(const Plant& plant, const DistanceTable& distances,
     problem.routes.push_back(std::move(group));
   }
   problem.finalize();
+  problem.node_ids = plant.id_table();
   return problem;
 }
 

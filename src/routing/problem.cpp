@@ -1,6 +1,7 @@
 #include "routing/problem.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <map>
 #include <sstream>
 
@@ -53,7 +54,9 @@ nlohmann::json RoutingProblem::to_json() const {
       nlohmann::json claims = nlohmann::json::array();
       for (std::int64_t key : route.claims)
         claims.push_back({key / horizon, key % horizon + 1});
-      group.push_back({{"nodes", route.nodes}, {"cost", route.cost}, {"claims", claims}});
+      nlohmann::json nodes = nlohmann::json::array();
+      for (int v : route.nodes) nodes.push_back(node_ids ? (*node_ids)[v] : nlohmann::json(v));
+      group.push_back({{"nodes", nodes}, {"cost", route.cost}, {"claims", claims}});
     }
     agvs.push_back({{"id", agv_ids[i]}, {"routes", group}});
   }
@@ -65,6 +68,37 @@ RoutingProblem RoutingProblem::from_json(const nlohmann::json& doc, const std::s
   if (doc.value("format", std::string()) != "agvroute-problem/1")
     fail_input(source, "\"format\" must be \"agvroute-problem/1\"");
   RoutingProblem problem;
+  // Node ids that are strings are numbered in order of appearance; then every id is.
+  std::shared_ptr<std::vector<nlohmann::json>> names;
+  std::map<std::string, int> number_of_name;
+  const auto agvs_list = doc.find("agvs");
+  if (agvs_list != doc.end() && agvs_list->is_array())
+    for (const auto& agv : *agvs_list)
+      if (agv.is_object() && agv.contains("routes") && agv["routes"].is_array())
+        for (const auto& r : agv["routes"])
+          if (r.is_object() && r.contains("nodes") && r["nodes"].is_array())
+            for (const auto& v : r["nodes"])
+              if (v.is_string() && !names) names = std::make_shared<std::vector<nlohmann::json>>();
+  auto read_nodes = [&](const nlohmann::json& r, const std::string& route_where) {
+    std::vector<int> nodes;
+    const auto it = r.find("nodes");
+    if (it == r.end()) return nodes;
+    if (!it->is_array()) fail_input(route_where, "\"nodes\" must be a list of node ids");
+    for (const auto& v : *it) {
+      if (names && (v.is_string() || v.is_number_integer())) {
+        const std::string key = v.is_string() ? v.get<std::string>() : v.dump();
+        auto [entry, fresh] = number_of_name.emplace(key, static_cast<int>(names->size()));
+        if (fresh) names->push_back(v);
+        nodes.push_back(entry->second);
+      } else if (v.is_number_integer() && (v.is_number_unsigned() ? v.get<std::uint64_t>() <= INT_MAX
+                                                                  : v.get<std::int64_t>() >= INT_MIN)) {
+        nodes.push_back(v.get<int>());
+      } else {
+        fail_input(route_where, "node ids must be whole numbers or strings, got " + v.dump());
+      }
+    }
+    return nodes;
+  };
   const auto horizon = doc.find("horizon");
   if (horizon == doc.end() || !horizon->is_number_integer() || horizon->get<int>() < 1)
     fail_input(source, "\"horizon\" must be a whole number >= 1");
@@ -83,7 +117,8 @@ RoutingProblem RoutingProblem::from_json(const nlohmann::json& doc, const std::s
       const auto& r = agv["routes"][j];
       CandidateRoute route;
       try {
-        route.nodes = r.value("nodes", std::vector<int>{});
+        if (!r.is_object()) fail_input(route_where, "a route must be an object");
+        route.nodes = read_nodes(r, route_where);
         if (!r.contains("cost") || !r["cost"].is_number()) fail_input(route_where, "needs a numeric \"cost\"");
         route.cost = r["cost"].get<double>();
         for (const auto& claim : r.value("claims", nlohmann::json::array())) {
@@ -102,6 +137,7 @@ RoutingProblem RoutingProblem::from_json(const nlohmann::json& doc, const std::s
     }
     problem.routes.push_back(std::move(group));
   }
+  problem.node_ids = names;
   problem.finalize();
   return problem;
 }

@@ -10,6 +10,7 @@
 // first variable of every AGV is its "stay put" route, so the all-stay assignment (every
 // AGV on route 0) is always feasible.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,10 +18,10 @@
 
 namespace agvroute {
 
-// A route of one AGV: the node ids it visits (start included) and the (resource, step) keys
-// it claims. Resources are numbered by the problem builder; solvers only compare them.
+// A route of one AGV: the nodes it visits (start included) and the (resource, step) keys it
+// claims. Resources are numbered by the problem builder; solvers only compare them.
 struct CandidateRoute {
-  std::vector<int> nodes;
+  std::vector<int> nodes;  // node numbers (Node::id; RoutingProblem::node_ids names them)
   double cost = 0;                   // remaining distance d* at the route's end
   std::vector<std::int64_t> claims;  // sorted (resource * horizon + step - 1) keys
 };
@@ -29,6 +30,9 @@ struct RoutingProblem {
   int horizon = 0;
   std::vector<int> agv_ids;                         // which AGV each group is
   std::vector<std::vector<CandidateRoute>> routes;  // per AGV; routes[i][0] stays put
+  // Route node number -> node id (a JSON integer or string), for plants with string ids and
+  // instance files that have them; null when the numbers are the ids.
+  std::shared_ptr<const std::vector<nlohmann::json>> node_ids;
 
   // Derived by finalize(): flat views for solvers.
   std::vector<int> group_begin;  // size num_agvs()+1
@@ -54,6 +58,7 @@ struct RoutingProblem {
   //    "agvs": [{"id": 0, "routes": [{"nodes": [4], "cost": 7, "claims": [[4,1],[4,2],[4,3]]},
   //                                  {"nodes": [4,5], "cost": 6, "claims": [...]}]}, ...]}
   // A claim is [resource, step] with step in 1..horizon; resources are opaque integers.
+  // "nodes" are the plant's node ids (integers, or strings for plants with string ids).
   nlohmann::json to_json() const;
   static RoutingProblem from_json(const nlohmann::json& doc, const std::string& source);
   static RoutingProblem load(const std::string& path);

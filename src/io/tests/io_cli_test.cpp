@@ -100,7 +100,8 @@ TEST(IoCli, BadTaskFilesGetExitCode2AndOneLineNamingFileAndItem) {
       {R"({"tasks": [{"pickup": 26, "dropoff": 29}, {"pickup": 0, "dropoff": 29}]})", "tasks[1]: node 0 is not a station"},
       {R"({"tasks": [{"pickup": 9999, "dropoff": 29}]})", "tasks[0]: unknown node id 9999"},
       {R"({"tasks": [{"pickup": 26, "dropoff": 26}]})", "tasks[0]: pick-up and drop-off are the same station"},
-      {R"({"tasks": [{"pickup": "26", "dropoff": 29}]})", "tasks[0]: needs whole-number \"pickup\" and \"dropoff\""},
+      {R"({"tasks": [{"pickup": true, "dropoff": 29}]})", "tasks[0]: \"pickup\" must be a node id"},
+      {R"({"tasks": [{"pickup": "W", "dropoff": 29}]})", "tasks[0]: unknown node id \"W\""},
       {R"({"tasks": [{"pickup": 26, "dropoff": 29},)", "malformed JSON at line 1"},
       {R"({"jobs": []})", "missing \"tasks\""},
   };

@@ -241,3 +241,79 @@ TEST(RenderReplay, PlantNamesCannotBreakOutOfTheirElements) {
   EXPECT_EQ(json::parse(embedded_data(html))["title"], plant["name"]);
   EXPECT_NE(plant_svg(replay.plant).find("<title>a&lt;b &amp;"), std::string::npos);
 }
+
+namespace {
+
+// A ring of named points (openTCS style), two-way, with a station at every corner.
+Plant named_ring_plant() {
+  return Plant::from_json(json::parse(R"({"name": "named ring",
+    "nodes": [{"id": "Point-0001", "x": 0, "y": 0, "station": true}, {"id": "Point-0002", "x": 3, "y": 0, "station": true},
+              {"id": "<w&1>", "x": 3, "y": 3, "station": true}, {"id": 4, "x": 0, "y": 3, "station": true}],
+    "edges": [{"from": "Point-0001", "to": "Point-0002", "length": 3, "bidirectional": true},
+              {"from": "Point-0002", "to": "<w&1>", "length": 3, "bidirectional": true},
+              {"from": "<w&1>", "to": 4, "length": 3, "bidirectional": true},
+              {"from": 4, "to": "Point-0001", "length": 3, "bidirectional": true}]})"),
+                          "named.json");
+}
+
+}  // namespace
+
+TEST(RenderStringIds, LabelsShowTheIdsEscaped) {
+  const Plant plant = named_ring_plant();
+  SvgOptions options;
+  options.labels = true;
+  const std::string svg = plant_svg(plant, options);
+  EXPECT_EQ(shapes_in(svg).labels, plant.num_nodes());
+  EXPECT_NE(svg.find(">Point-0001</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">Point-0001~Point-0002/2</text>"), std::string::npos);  // a mid-point's derived name
+  EXPECT_NE(svg.find(">&lt;w&amp;1&gt;</text>"), std::string::npos);
+  EXPECT_EQ(svg.find("<w&1>"), std::string::npos);
+}
+
+TEST(RenderStringIds, ReplayReadsAndShowsStringIds) {
+  const Plant plant = named_ring_plant();
+  auto solver = make_solver("greedy", {});
+  SimulationConfig config;
+  config.agvs = 3;
+  config.iterations = 20;
+  const SimulationResult result = simulate(plant, *solver, config);
+  ASSERT_GT(result.completed_tasks, 0);
+  const json trace = trace_json(result);
+  // The trace names nodes by their ids: strings stay strings, integers stay integers.
+  bool saw_string = false, saw_integer = false;
+  for (const auto& row : trace["positions"])
+    for (const auto& id : row) {
+      EXPECT_GE(plant.find(id), 0) << id;
+      saw_string = saw_string || id.is_string();
+      saw_integer = saw_integer || id.is_number_integer();
+    }
+  EXPECT_TRUE(saw_string);
+  for (const auto& task : trace["tasks"]) {
+    EXPECT_TRUE(plant.node(plant.find(task["pickup"])).station);
+    EXPECT_TRUE(plant.node(plant.find(task["dropoff"])).station);
+  }
+  (void)saw_integer;
+
+  const auto dir = std::filesystem::temp_directory_path() / "agvroute_render_test_named";
+  std::filesystem::remove_all(dir);
+  write_text_file_atomically(dir / "plant.json", plant.to_json().dump(1) + "\n");
+  write_text_file_atomically(dir / "trace.json", trace.dump() + "\n");
+  write_text_file_atomically(dir / "summary.json", summary_json(result).dump(2) + "\n");
+  const Replay replay = load_replay(dir);
+  EXPECT_EQ(replay.agvs(), 3);
+  const std::string html = replay_html(replay);
+  const json data = json::parse(embedded_data(html));
+  ASSERT_EQ(data["node_ids"].size(), static_cast<std::size_t>(plant.num_nodes()));
+  EXPECT_EQ(data["node_ids"][0], "Point-0001");
+  EXPECT_EQ(data["node_ids"][3], 4);
+  EXPECT_EQ(data["node_ids"][4], "Point-0001~Point-0002/1");
+  EXPECT_EQ(embedded_data(html).find("<w"), std::string::npos);  // "<" is escaped inside the script
+
+  // A trace naming a node the plant does not have is refused, naming it.
+  json bad = trace;
+  bad["positions"][1][0] = "Point-9999";
+  write_text_file_atomically(dir / "trace.json", bad.dump() + "\n");
+  EXPECT_NE(load_error(dir).find("positions[1][0]: node id \"Point-9999\" is not in plant.json"), std::string::npos)
+      << load_error(dir);
+  std::filesystem::remove_all(dir);
+}

@@ -195,3 +195,29 @@ TEST(Qubo, EnergyMatchesTheFormulaTermByTerm) {
     EXPECT_NEAR(qubo.energy(x), expected, 1e-9);
   }
 }
+
+TEST(ProblemFile, StringNodeIdsAreWrittenAndReadBack) {
+  // The corridor with named nodes: routes must name them in the instance file.
+  nlohmann::json doc = corridor().to_json();
+  for (auto& node : doc["nodes"]) node["id"] = "n" + node["id"].dump();
+  for (auto& edge : doc["edges"]) {
+    edge["from"] = "n" + edge["from"].dump();
+    edge["to"] = "n" + edge["to"].dump();
+  }
+  const Plant plant = Plant::from_json(doc, "named corridor");
+  const DistanceTable d(plant);
+  const RoutingProblem p =
+      build_problem(plant, d, {agv_at(plant.find(nlohmann::json("n0")), plant.find(nlohmann::json("n4")), 5)}, options(3, 2));
+  const nlohmann::json file = p.to_json();
+  const auto& routes = file["agvs"][0]["routes"];
+  EXPECT_EQ(routes[0]["nodes"], nlohmann::json::array({"n0"}));
+  EXPECT_EQ(routes[3]["nodes"], nlohmann::json::array({"n0", "n1", "n2", "n3"}));
+  const RoutingProblem again = RoutingProblem::from_json(file, "instance.json");
+  EXPECT_EQ(again.to_json(), file);
+  EXPECT_EQ(again.num_vars(), p.num_vars());
+  // Integer ids stay as they were, with no table.
+  const RoutingProblem plain = RoutingProblem::from_json(
+      build_problem(corridor(), DistanceTable(corridor()), {agv_at(0, 4, 5)}, options(3, 2)).to_json(), "plain.json");
+  EXPECT_EQ(plain.node_ids, nullptr);
+  EXPECT_EQ(plain.routes[0][3].nodes, (std::vector<int>{0, 1, 2, 3}));
+}
