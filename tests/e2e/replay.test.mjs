@@ -3,8 +3,9 @@
 // files. Fails (exit 1) when anything is missing, Chromium included: it never skips.
 //
 //   node tests/e2e/replay.test.mjs --agvroute build/agvroute --work build/e2e-replay
-//     [--agvs 20] [--iterations 50] [--solver greedy] [--sim DIR] [--screenshot FILE] [--bench]
-// --sim replays an existing simulation directory instead of simulating.
+//     [--agvs 20] [--iterations 50] [--solver greedy] [--plant FILE] [--sim DIR] [--screenshot FILE] [--bench]
+// --sim replays an existing simulation directory instead of simulating; --plant simulates on
+// that plant (e.g. one with string node ids) instead of the default one.
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -61,7 +62,7 @@ mkdirSync(work, { recursive: true });
 const simDir = options.sim ? path.resolve(options.sim) : path.join(work, 'sim');
 if (!options.sim) {
   const simulated = run(options.agvroute, ['simulate', '--agvs', options.agvs, '--iterations', options.iterations,
-    '--solver', options.solver, '--seed', '7', '--out', simDir]);
+    '--solver', options.solver, '--seed', '7', '--out', simDir, ...(options.plant ? ['--plant', options.plant] : [])]);
   // stderr is a pipe here, not a terminal: the progress bar must stay out of it.
   assert.equal(simulated.stderr, '', 'simulate wrote to stderr although it is not a terminal');
 }
@@ -151,8 +152,14 @@ try {
     } catch { /* the assertion below reports what is shown */ }
     return page.textContent('#agv-info');
   };
-  const info = await infoShows(/^AGV 0 at node \d+/);
-  assert.match(info, /^AGV 0 at node \d+/, `selecting AGV 0 shows its state (shown: "${info}")`);
+  const info = await infoShows(/^AGV 0 at node \S+/);
+  assert.match(info, /^AGV 0 at node \S+/, `selecting AGV 0 shows its state (shown: "${info}")`);
+  // The node is named by its id in plant.json (an integer or a string), as trace.json names it.
+  const ids = new Set(JSON.parse(readFileSync(path.join(simDir, 'plant.json'), 'utf8')).nodes.map(n => String(n.id)));
+  const shownNode = info.match(/^AGV 0 at node (\S+)/)[1];
+  assert.ok(ids.has(shownNode), `the node shown for AGV 0 ("${shownNode}") is not an id of plant.json`);
+  const atNow = trace.positions[await page.evaluate(() => window.agvReplay.now)][0];
+  assert.equal(shownNode, String(atNow), 'the node shown for AGV 0 is where trace.json has it');
   await page.mouse.move(1, 1);
   // Two frames later the hover is gone; the selection must still be shown.
   await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
