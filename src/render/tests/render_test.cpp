@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "control/checker.hpp"
 #include "control/simulator.hpp"
 #include "render/render.hpp"
 #include "solvers/solver.hpp"
@@ -276,8 +277,16 @@ TEST(RenderStringIds, ReplayReadsAndShowsStringIds) {
   SimulationConfig config;
   config.agvs = 3;
   config.iterations = 20;
+  // Tasks name stations by their ids, strings or integers ("4" is the text of 4).
+  const auto tasks_file = std::filesystem::temp_directory_path() / "agvroute_render_test_named_tasks.json";
+  write_text_file_atomically(tasks_file, R"([{"pickup": "Point-0001", "dropoff": "<w&1>"}, {"pickup": 4, "dropoff": "Point-0002"},
+    {"pickup": "4", "dropoff": "Point-0001"}])");
+  config.tasks = load_tasks(tasks_file, plant);
+  std::filesystem::remove(tasks_file);
+  ASSERT_EQ(config.tasks->size(), 3u);
+  EXPECT_EQ((*config.tasks)[2].pickup, plant.node(plant.find(json(4))).id);
   const SimulationResult result = simulate(plant, *solver, config);
-  ASSERT_GT(result.completed_tasks, 0);
+  ASSERT_EQ(result.completed_tasks, 3);
   const json trace = trace_json(result);
   // The trace names nodes by their ids: strings stay strings, integers stay integers.
   bool saw_string = false, saw_integer = false;
@@ -288,6 +297,9 @@ TEST(RenderStringIds, ReplayReadsAndShowsStringIds) {
       saw_integer = saw_integer || id.is_number_integer();
     }
   EXPECT_TRUE(saw_string);
+  EXPECT_EQ(trace["tasks"][0]["dropoff"], "<w&1>");
+  EXPECT_EQ(trace["tasks"][1]["pickup"], 4);
+  EXPECT_TRUE(replay_trace(plant, trace).errors.empty());
   for (const auto& task : trace["tasks"]) {
     EXPECT_TRUE(plant.node(plant.find(task["pickup"])).station);
     EXPECT_TRUE(plant.node(plant.find(task["dropoff"])).station);
