@@ -57,7 +57,7 @@ int two_way_segments(const Plant& plant) {
 // A simulation directory as `agvroute simulate --out` writes it.
 std::filesystem::path write_simulation(const std::string& name, int agvs, int iterations) {
   const Plant plant = Plant::default_plant();
-  auto solver = make_solver("greedy", {});
+  auto solver = make_controller("greedy", {});
   SimulationConfig config;
   config.agvs = agvs;
   config.iterations = iterations;
@@ -273,7 +273,7 @@ TEST(RenderStringIds, LabelsShowTheIdsEscaped) {
 
 TEST(RenderStringIds, ReplayReadsAndShowsStringIds) {
   const Plant plant = named_ring_plant();
-  auto solver = make_solver("greedy", {});
+  auto solver = make_controller("greedy", {});
   SimulationConfig config;
   config.agvs = 3;
   config.iterations = 20;

@@ -199,10 +199,15 @@ TEST(Qubo, EnergyMatchesTheFormulaTermByTerm) {
 TEST(ProblemFile, StringNodeIdsAreWrittenAndReadBack) {
   // The corridor with named nodes: routes must name them in the instance file.
   nlohmann::json doc = corridor().to_json();
-  for (auto& node : doc["nodes"]) node["id"] = "n" + node["id"].dump();
+  auto named = [](const nlohmann::json& id) {
+    std::string name("n");
+    name += id.dump();
+    return name;
+  };
+  for (auto& node : doc["nodes"]) node["id"] = named(node["id"]);
   for (auto& edge : doc["edges"]) {
-    edge["from"] = "n" + edge["from"].dump();
-    edge["to"] = "n" + edge["to"].dump();
+    edge["from"] = named(edge["from"]);
+    edge["to"] = named(edge["to"]);
   }
   const Plant plant = Plant::from_json(doc, "named corridor");
   const DistanceTable d(plant);
