@@ -28,7 +28,7 @@ std::vector<int> choose_start_nodes(const Plant& plant, const SimulationConfig& 
       const int index = plant.index_of(id);
       if (index < 0) fail_input("--starts", fmt::format("unknown node id {}", id));
       if (std::find(starts.begin(), starts.end(), index) != starts.end())
-        fail_input("--starts", fmt::format("node {} is given twice", id));
+        fail_input("--starts", fmt::format("node {} is given twice", plant.id_text(index)));
       starts.push_back(index);
     }
     return starts;
@@ -184,6 +184,7 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
   const DistanceTable distances(plant);
   SimulationResult result;
   result.config = config;
+  result.node_ids = plant.id_table();
   World world(plant, distances, config, result);
   controller.start(plant, distances, controller_setup(config));
   result.solver = controller.name();
@@ -278,8 +279,16 @@ nlohmann::json summary_json(const SimulationResult& r) {
 }
 
 nlohmann::json trace_json(const SimulationResult& r) {
+  // Node numbers as ids: the same for integer-id plants, looked up for string-id ones.
+  auto id = [&](int number) { return r.node_ids ? (*r.node_ids)[number] : nlohmann::json(number); };
+  nlohmann::json positions = nlohmann::json::array();
+  for (const auto& step : r.positions) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int number : step) row.push_back(id(number));
+    positions.push_back(std::move(row));
+  }
   nlohmann::json tasks = nlohmann::json::array();
-  for (const Task& t : r.tasks_used) tasks.push_back({{"id", t.id}, {"pickup", t.pickup}, {"dropoff", t.dropoff}});
+  for (const Task& t : r.tasks_used) tasks.push_back({{"id", t.id}, {"pickup", id(t.pickup)}, {"dropoff", id(t.dropoff)}});
   nlohmann::json events = nlohmann::json::array();
   for (const Event& e : r.events) events.push_back({{"t", e.t}, {"agv", e.agv}, {"type", e.type}, {"task", e.task}});
   nlohmann::json marks = nlohmann::json::array();
@@ -288,7 +297,7 @@ nlohmann::json trace_json(const SimulationResult& r) {
   return {{"format", "agvroute-trace/1"},
           {"step_seconds", 1.0 / r.config.speed_mps},
           {"horizon", r.config.candidates.horizon},
-          {"positions", r.positions},
+          {"positions", positions},
           {"tasks", tasks},
           {"events", events},
           {"deadlock_periods", marks}};

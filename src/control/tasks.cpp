@@ -1,5 +1,7 @@
 #include "control/tasks.hpp"
 
+#include <climits>
+
 #include <fmt/format.h>
 
 #include "control/seed_streams.hpp"
@@ -22,14 +24,22 @@ std::vector<Task> load_tasks(const std::filesystem::path& path, const Plant& pla
   for (std::size_t k = 0; k < list->size(); ++k) {
     const std::string where = fmt::format("{}: tasks[{}]", source, k);
     const auto& item = (*list)[k];
-    if (!item.is_object() || !item.contains("pickup") || !item.contains("dropoff") ||
-        !item["pickup"].is_number_integer() || !item["dropoff"].is_number_integer())
-      fail_input(where, "needs whole-number \"pickup\" and \"dropoff\" node ids");
-    Task task{item.value("id", static_cast<int>(k)), item["pickup"].get<int>(), item["dropoff"].get<int>()};
-    for (int id : {task.pickup, task.dropoff}) {
-      const int index = plant.index_of(id);
-      if (index < 0) fail_input(where, fmt::format("unknown node id {}", id));
-      if (!plant.node(index).station) fail_input(where, fmt::format("node {} is not a station", id));
+    if (!item.is_object() || !item.contains("pickup") || !item.contains("dropoff"))
+      fail_input(where, "needs \"pickup\" and \"dropoff\" node ids");
+    const auto id = item.find("id");
+    if (id != item.end() &&
+        (!id->is_number_integer() || (id->is_number_unsigned() ? id->get<std::uint64_t>() > INT_MAX
+                                                               : id->get<std::int64_t>() < INT_MIN)))
+      fail_input(where, fmt::format("\"id\" must be a whole number in {}..{}, got {}", INT_MIN, INT_MAX, id->dump()));
+    Task task{id == item.end() ? static_cast<int>(k) : id->get<int>(), 0, 0};
+    for (const char* key : {"pickup", "dropoff"}) {
+      const nlohmann::json& node = item[key];
+      if (!node.is_string() && !node.is_number_integer())
+        fail_input(where, fmt::format("\"{}\" must be a node id (a whole number or a string), got {}", key, node.dump()));
+      const int index = plant.find(node);
+      if (index < 0) fail_input(where, fmt::format("unknown node id {}", node.dump()));
+      if (!plant.node(index).station) fail_input(where, fmt::format("node {} is not a station", plant.id_text(index)));
+      (key[0] == 'p' ? task.pickup : task.dropoff) = plant.node(index).id;
     }
     if (task.pickup == task.dropoff) fail_input(where, "pick-up and drop-off are the same station");
     tasks.push_back(task);

@@ -14,11 +14,12 @@ namespace agvroute {
 
 struct Task {
   int id = 0;
-  int pickup = 0, dropoff = 0;  // node ids
+  int pickup = 0, dropoff = 0;  // node numbers (Node::id)
 };
 
 // Task file (JSON): {"tasks": [{"pickup": 3, "dropoff": 17}, ...]} or a bare list of such
-// objects; "id" is optional (defaults to the position in the list). Both must be stations.
+// objects; "id" is optional (defaults to the position in the list). Pick-up and drop-off are
+// node ids as in the plant (integers or strings); both must be stations.
 std::vector<Task> load_tasks(const std::filesystem::path& path, const Plant& plant);
 
 // The shared task list: the given one, or an endless one drawn task by task from the seed.
