@@ -6,6 +6,7 @@
 // extend another one's subcommand, e.g. "plant convert" after "plant").
 #include <CLI/CLI.hpp>
 
+#include "control/faults.hpp"
 #include "solvers/solver.hpp"
 
 namespace agvroute::cli {
@@ -18,6 +19,17 @@ void add_registered_commands(CLI::App& app);
 
 // Adds solver tuning flags (--time-limit, --reads, --threads, ...) to `command`.
 void add_solver_options(CLI::App& command, SolverOptions& options);
+// The fault-model flags (app/commands/fault_flags.cpp), and the FaultConfig they make on a plant
+// (InputError naming the flag or file on a bad one).
+struct FaultFlags {
+  FaultConfig config;
+  std::vector<int> breakdown_steps;
+  std::string blocked_file;
+  std::vector<std::string> manual_moves, breakdowns;
+};
+void add_fault_options(CLI::App& command, FaultFlags& flags);
+FaultConfig fault_config(const FaultFlags& flags, const Plant& plant, int agvs);
+
 // "greedy, exact, ..." for help texts.
 std::string solver_list();
 

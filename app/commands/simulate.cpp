@@ -20,6 +20,7 @@ struct SimulateFlags {
   std::vector<std::string> starts;  // node ids as text, resolved on the plant
   SimulationConfig config;
   SolverOptions solver_options;
+  FaultFlags faults;
 };
 
 void run_simulate(const SimulateFlags& flags) {
@@ -31,6 +32,7 @@ void run_simulate(const SimulateFlags& flags) {
     config.start_nodes.push_back(plant.node(index).id);
   }
   if (!flags.tasks_file.empty()) config.tasks = load_tasks(flags.tasks_file, plant);
+  config.faults = fault_config(flags.faults, plant, config.agvs);
   if (!flags.dump_dir.empty()) config.dump_problems = flags.dump_dir;
   auto controller = make_controller(flags.solver, flags.solver_options);
   choose_start_nodes(plant, config);  // reject bad starts before anything runs
@@ -59,6 +61,10 @@ void run_simulate(const SimulateFlags& flags) {
   fmt::print("  fallbacks         {}\n", result.fallbacks);
   fmt::print("  max stall         {} periods\n", result.max_stall_periods);
   fmt::print("  deadlocks         {} detected, {} resolved\n", result.deadlocks_detected, result.deadlocks_resolved);
+  if (config.faults.any())
+    fmt::print("  faults            {} delays, {} breakdowns, {} interlock holds, {} tasks handed back\n",
+               result.faults.delays.size(), result.faults.breakdowns.size(), result.faults.holds.size(),
+               result.faults.released_tasks);
   fmt::print("  problem size      {:.1f} routes (max {})\n", summary["problem_size"]["mean"].get<double>(),
              summary["problem_size"]["max"].get<int>());
   fmt::print("  solve time        p50 {:.3f} ms, p99 {:.3f} ms\n", summary["solve_ms"]["p50"].get<double>(),
@@ -123,6 +129,7 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--out", flags->out_dir, "write summary.json, trace.json and plant.json here");
   cmd->add_option("--dump-problems", flags->dump_dir, "write every period's problem as NNNNNN.json and .lp here");
   add_solver_options(*cmd, flags->solver_options);
+  add_fault_options(*cmd, flags->faults);
   cmd->callback([flags] { run_simulate(*flags); });
 }
 

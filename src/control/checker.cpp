@@ -1,5 +1,7 @@
 #include "control/checker.hpp"
 
+#include <algorithm>
+
 #include <map>
 #include <set>
 
@@ -7,13 +9,14 @@
 
 namespace agvroute {
 
-int count_step_violations(const Plant& plant, const std::vector<int>& before, const std::vector<int>& after) {
+int count_step_violations(const Plant& plant, const std::vector<int>& before, const std::vector<int>& after,
+                          const std::vector<bool>* jumped) {
   int violations = 0;
   std::map<int, int> at_node;
   std::map<int, int> on_segment;
   for (std::size_t i = 0; i < after.size(); ++i) {
     if (++at_node[after[i]] == 2) ++violations;
-    if (before[i] == after[i]) continue;
+    if (before[i] == after[i] || (jumped && (*jumped)[i])) continue;
     const int arc = plant.arc_between(before[i], after[i]);
     if (arc < 0) {
       ++violations;
@@ -23,6 +26,48 @@ int count_step_violations(const Plant& plant, const std::vector<int>& before, co
   }
   return violations;
 }
+
+namespace {
+
+// [t][agv]: whether the AGV was put down by hand after step t (trace "faults".manual_moves).
+std::vector<std::vector<bool>> manual_jumps(const nlohmann::json& trace, std::size_t steps, std::size_t agvs) {
+  std::vector<std::vector<bool>> jumped(steps, std::vector<bool>(agvs, false));
+  if (!trace.contains("faults")) return jumped;
+  for (const auto& m : trace["faults"].value("manual_moves", nlohmann::json::array())) {
+    const int t = m.at("t"), agv = m.at("agv");
+    if (m.value("done", false) && t >= 0 && t < static_cast<int>(steps) && agv >= 0 && agv < static_cast<int>(agvs))
+      jumped[t][agv] = true;
+  }
+  return jumped;
+}
+
+// Broken-down AGVs stand still; nobody enters a blocked node or uses a blocked segment.
+void check_fault_windows(const Plant& plant, const nlohmann::json& trace, const std::vector<std::vector<int>>& at,
+                         const std::vector<std::vector<bool>>& jumped, ReplayReport& report) {
+  if (!trace.contains("faults")) return;
+  const auto& faults = trace["faults"];
+  const int last = static_cast<int>(at.size()) - 1;
+  for (const auto& b : faults.value("breakdowns", nlohmann::json::array())) {
+    const int agv = b.at("agv"), from = b.at("from"), to = b.at("to");
+    for (int t = std::max(1, from); t < to && t <= last; ++t)
+      if (at[t][agv] != at[t - 1][agv] && !jumped[t][agv])
+        report.errors.push_back(fmt::format("AGV {} moved in step {} while broken down", agv, t));
+  }
+  for (const auto& w : faults.value("blocked", nlohmann::json::array())) {
+    const int from = w.at("from"), to = w.at("to");
+    const int node = w.contains("node") ? plant.find(w["node"]) : -1;
+    const int segment = w.value("segment", -1);
+    for (int t = std::max(1, from); t < to && t <= last; ++t)
+      for (std::size_t i = 0; i < at[t].size(); ++i) {
+        if (at[t][i] == at[t - 1][i] || jumped[t][i]) continue;
+        const int arc = plant.arc_between(at[t - 1][i], at[t][i]);
+        if (at[t][i] == node || (arc >= 0 && plant.arc(arc).segment == segment))
+          report.errors.push_back(fmt::format("AGV {} used a blocked {} in step {}", i, node >= 0 ? "node" : "segment", t));
+      }
+  }
+}
+
+}  // namespace
 
 ReplayReport replay_trace(const Plant& plant, const nlohmann::json& trace) {
   ReplayReport report;
@@ -43,11 +88,13 @@ ReplayReport replay_trace(const Plant& plant, const nlohmann::json& trace) {
   if (at.empty()) return report;
   const std::size_t agvs = at.front().size();
   report.steps = static_cast<int>(at.size()) - 1;
+  const auto jumped = manual_jumps(trace, at.size(), agvs);
   long moved = 0;
   for (std::size_t t = 1; t < at.size(); ++t) {
-    report.collisions += count_step_violations(plant, at[t - 1], at[t]);
+    report.collisions += count_step_violations(plant, at[t - 1], at[t], &jumped[t]);
     for (std::size_t i = 0; i < agvs; ++i) moved += at[t][i] != at[t - 1][i];
   }
+  check_fault_windows(plant, trace, at, jumped, report);
   report.working_rate = report.steps == 0 ? 0 : static_cast<double>(moved) / (static_cast<double>(agvs) * report.steps);
 
   std::map<int, std::pair<int, int>> task_nodes;  // id -> (pickup, dropoff) node indices
@@ -57,12 +104,14 @@ ReplayReport replay_trace(const Plant& plant, const nlohmann::json& trace) {
   // first visit of the pick-up after being assigned, and completes at the first visit of the
   // drop-off after that. Then compare with the events the simulator wrote.
   std::vector<std::vector<std::pair<int, int>>> handed(agvs);  // (time, task)
+  std::map<std::pair<int, int>, std::vector<int>> released;      // (agv, task) -> times handed back
   std::set<std::tuple<int, int, std::string, int>> recorded;
   for (const auto& event : trace.at("events")) {
     const int t = event.at("t"), agv = event.at("agv"), task = event.at("task");
     const std::string type = event.at("type");
     recorded.insert({t, agv, type, task});
     if (type == "assigned") handed.at(agv).push_back({t, task});
+    if (type == "released") released[{agv, task}].push_back(t);
   }
   std::set<std::tuple<int, int, std::string, int>> derived;
   for (std::size_t i = 0; i < agvs; ++i) {
@@ -73,7 +122,17 @@ ReplayReport replay_trace(const Plant& plant, const nlohmann::json& trace) {
       if (assigned_at < t) report.errors.push_back(fmt::format("AGV {} was handed task {} before finishing its last", i, task));
       t = std::max(t, assigned_at);
       const auto [pickup, dropoff] = task_nodes.at(task);
-      while (t < static_cast<int>(at.size()) && at[t][i] != pickup) ++t;
+      // A task handed back (its AGV broke down) ends there, not picked up.
+      auto& backs = released[{static_cast<int>(i), task}];
+      const auto back = std::find_if(backs.begin(), backs.end(), [&](int r) { return r >= assigned_at; });
+      const int end = back == backs.end() ? static_cast<int>(at.size()) : *back + 1;
+      while (t < end && at[t][i] != pickup) ++t;
+      if (back != backs.end() && t >= end) {
+        derived.insert({*back, static_cast<int>(i), "released", task});
+        t = end - 1;
+        backs.erase(back);
+        continue;
+      }
       if (t >= static_cast<int>(at.size())) break;
       derived.insert({t, static_cast<int>(i), "picked_up", task});
       while (t < static_cast<int>(at.size()) && at[t][i] != dropoff) ++t;

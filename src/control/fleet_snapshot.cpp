@@ -5,8 +5,9 @@
 namespace agvroute {
 
 FleetSnapshot::FleetSnapshot(const Plant& plant, const DistanceTable& distances, int period, int time,
-                             std::vector<AgvStatus> agvs)
+                             std::vector<AgvStatus> agvs, std::vector<BlockedResource> blocked)
     : plant_(&plant), distances_(&distances), period_(period), time_(time), agvs_(std::move(agvs)),
+      blocked_(std::move(blocked)),
       standing_(plant.num_nodes(), -1), next_(agvs_.size(), -1), path_(agvs_.size()), path_known_(agvs_.size()) {
   for (int i = 0; i < size(); ++i) standing_[agvs_[i].node] = i;
   for (int i = 0; i < size(); ++i) next_[i] = agvroute::preferred_next(plant, distances, agvs_[i].node, agvs_[i].goal);

@@ -16,12 +16,19 @@ struct AgvStatus {
   int next_goal = -1;    // the drop-off while heading for the pick-up, else -1
   bool loaded = false;   // between pick-up and drop-off
   int stall_periods = 0; // consecutive periods with a task and no move
+  int broken_steps = 0;  // broken down: steps until it is repaired (0: working)
+};
+
+// A node (segment < 0) or road segment (node < 0) that cannot be used for `steps` more steps.
+struct BlockedResource {
+  int node = -1, segment = -1;
+  int steps = 0;
 };
 
 class FleetSnapshot {
  public:
   FleetSnapshot(const Plant& plant, const DistanceTable& distances, int period, int time,
-                std::vector<AgvStatus> agvs);
+                std::vector<AgvStatus> agvs, std::vector<BlockedResource> blocked = {});
 
   const Plant& plant() const { return *plant_; }
   const DistanceTable& distances() const { return *distances_; }
@@ -30,6 +37,8 @@ class FleetSnapshot {
   int size() const { return static_cast<int>(agvs_.size()); }
   const AgvStatus& agv(int i) const { return agvs_[i]; }
   const std::vector<AgvStatus>& agvs() const { return agvs_; }
+  // What is blocked now (faults: control/faults.hpp), with how long it stays blocked.
+  const std::vector<BlockedResource>& blocked() const { return blocked_; }
 
   // The AGV standing on `node`, or -1.
   int standing(int node) const { return standing_[node]; }
@@ -46,6 +55,7 @@ class FleetSnapshot {
   const DistanceTable* distances_;
   int period_, time_;
   std::vector<AgvStatus> agvs_;
+  std::vector<BlockedResource> blocked_;
   std::vector<int> standing_, next_;
   mutable std::vector<std::vector<int>> path_;
   mutable std::vector<bool> path_known_;

@@ -8,6 +8,7 @@
 
 #include "control/policies/corridor_flow.hpp"
 #include "control/policies/dead_end_stack.hpp"
+#include "control/policies/fault_obstacles.hpp"
 #include "control/policies/yield_rule.hpp"
 #include "control/seed_streams.hpp"
 #include "solvers/greedy.hpp"
@@ -36,6 +37,7 @@ void PeriodController::start(const Plant& plant, const DistanceTable& distances,
   policies_.clear();
   corridors_.reset();
   if (setup.candidates.objective != Objective::deadlock_aware) return;
+  policies_.push_back(std::make_unique<FaultObstacles>());  // nothing to do on a fault-free floor
   const TrafficPolicyOptions& traffic = setup.traffic;
   const long closed_arc_cost = traffic.closed_arc_cost > 0 ? traffic.closed_arc_cost : 2 * horizon;
   if (traffic.traffic_blocks) {

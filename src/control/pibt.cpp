@@ -29,9 +29,17 @@ void PibtController::start(const Plant& plant, const DistanceTable& distances, c
 
 PlannedMoves PibtController::plan(const FleetSnapshot& fleet) {
   std::vector<int> at(fleet.size()), goals(fleet.size());
+  frozen_.assign(fleet.size(), false);
   for (int i = 0; i < fleet.size(); ++i) {
     at[i] = fleet.agv(i).node;
     goals[i] = fleet.agv(i).goal;
+    frozen_[i] = fleet.agv(i).broken_steps > 0;
+  }
+  blocked_node_.assign(plant_->num_nodes(), false);
+  blocked_segment_.assign(plant_->num_segments(), false);
+  for (const BlockedResource& b : fleet.blocked()) {
+    if (b.node >= 0) blocked_node_[b.node] = true;
+    if (b.segment >= 0) blocked_segment_[b.segment] = true;
   }
   PlannedMoves moves;
   const auto started = std::chrono::steady_clock::now();
@@ -53,6 +61,11 @@ std::vector<int> PibtController::step(const std::vector<int>& at, const std::vec
   standing_now_.assign(plant_->num_nodes(), -1);
   taken_next_.assign(plant_->num_nodes(), -1);
   for (int i = 0; i < n; ++i) standing_now_[at[i]] = i;
+  for (int i = 0; i < n; ++i)
+    if (i < static_cast<int>(frozen_.size()) && frozen_[i]) {
+      next_[i] = at[i];
+      taken_next_[at[i]] = i;
+    }
   // Ties between equally good nodes are broken by a value drawn per node and step.
   Rng rng(derive_seed(seed_, kNodeTiesBase + steps_++));
   node_tie_.resize(plant_->num_nodes());
@@ -82,6 +95,9 @@ bool PibtController::plan_agent(int agent, int pusher) {
   });
   for (int v : choices) {
     if (taken_next_[v] >= 0) continue;
+    if (v != here && !blocked_node_.empty() &&
+        (blocked_node_[v] || blocked_segment_[plant_->arc(plant_->arc_between(here, v)).segment]))
+      continue;
     if (pusher >= 0 && v == (*at_)[pusher]) continue;  // would swap with the pusher
     taken_next_[v] = agent;
     next_[agent] = v;

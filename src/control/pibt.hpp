@@ -53,6 +53,9 @@ class PibtController final : public Controller {
   const std::vector<int>* at_ = nullptr;
   const std::vector<int>* goals_ = nullptr;
   std::vector<int> next_, standing_now_, taken_next_;
+  // Faults (control/faults.hpp): broken-down agents stay and cannot be pushed; blocked nodes
+  // and segments are not entered.
+  std::vector<bool> frozen_, blocked_node_, blocked_segment_;
   std::vector<std::uint64_t> node_tie_;
 };
 

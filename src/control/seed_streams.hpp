@@ -11,5 +11,6 @@ constexpr std::uint64_t task_base = 0x7a5c0000;       // + k: the k-th task of t
 constexpr std::uint64_t priority_ties = 0x9a10;       // the period controller's fixed tie-breakers
 constexpr std::uint64_t pibt = 0x9b;                  // PIBT's own streams
 constexpr std::uint64_t period_solve_base = 1000;     // + period: the solver's seed in that period
+constexpr std::uint64_t faults = 0xfa17;              // delays and breakdowns (control/faults.hpp)
 
 }  // namespace agvroute::seed_stream

@@ -8,6 +8,7 @@
 #include "control/checker.hpp"
 #include "control/deadlock.hpp"
 #include "control/period_controller.hpp"
+#include "control/world.hpp"
 #include "control/seed_streams.hpp"
 #include "solvers/greedy.hpp"
 #include "util/errors.hpp"
@@ -48,130 +49,6 @@ void check_config(const SimulationConfig& config) {
   if (config.iterations < 0) fail_input("--iterations", "must be at least 0");
 }
 
-struct AgvState {
-  int node = 0;  // index
-  std::optional<Task> task;
-  bool loaded = false;
-  int stall_periods = 0;
-};
-
-// The fleet as it is, and everything that happens to it, recorded into `result`.
-class World {
- public:
-  World(const Plant& plant, const DistanceTable& distances, const SimulationConfig& config, SimulationResult& result)
-      : plant_(plant), distances_(distances), config_(config), result_(result),
-        tasks_(plant, config.seed, config.tasks), deadlocks_(config.agvs) {
-    for (int start : choose_start_nodes(plant, config)) fleet_.push_back({start, std::nullopt, false, 0});
-    result_.positions.push_back(ids_now());
-    arrive(0);
-  }
-  int size() const { return static_cast<int>(fleet_.size()); }
-
-  FleetSnapshot snapshot(int period, int time) const {
-    std::vector<AgvStatus> agvs;
-    for (const AgvState& agv : fleet_) {
-      AgvStatus& s = agvs.emplace_back();
-      s.node = agv.node;
-      s.goal = goal_of(agv);
-      s.loaded = agv.loaded;
-      s.stall_periods = agv.stall_periods;
-      if (agv.task && !agv.loaded) s.next_goal = plant_.index_of(agv.task->dropoff);
-    }
-    return FleetSnapshot(plant_, distances_, period, time, std::move(agvs));
-  }
-
-  // Moves every AGV to its next node, checks the step, and hands out tasks.
-  void step(const std::vector<int>& after, int t) {
-    std::vector<int> before(size());
-    for (int i = 0; i < size(); ++i) {
-      before[i] = fleet_[i].node;
-      fleet_[i].node = after[i];
-      if (after[i] != before[i]) {
-        moved_[i] = true;
-        ++moved_steps_;
-      }
-    }
-    result_.collisions += count_step_violations(plant_, before, after);
-    result_.positions.push_back(ids_now());
-    arrive(t);
-  }
-
-  void begin_period() { moved_.assign(size(), false); }
-  // Stall counts and deadlocks at the end of a period; `goals` are the goals it began with.
-  void end_period(int period, const std::vector<int>& goals) {
-    std::vector<int> stalls(size());
-    for (int i = 0; i < size(); ++i) {
-      const bool had_task = goals[i] >= 0;
-      fleet_[i].stall_periods = had_task && !moved_[i] ? fleet_[i].stall_periods + 1 : 0;
-      result_.max_stall_periods = std::max(result_.max_stall_periods, fleet_[i].stall_periods);
-      stalls[i] = fleet_[i].stall_periods;
-    }
-    const FleetSnapshot now = snapshot(period + 1, 0);
-    std::vector<int> goals_now(size());
-    for (int i = 0; i < size(); ++i) goals_now[i] = now.agv(i).goal;
-    const std::vector<int> waits_for = wait_for_graph(now, moved_);
-    std::vector<int> involved =
-        deadlocks_.update(waits_for, deadlocked_agvs(waits_for, goals_now, stalls, config_.deadlock_wait));
-    if (!involved.empty()) result_.deadlock_periods.push_back({period, std::move(involved)});
-  }
-
-  void finish() {
-    result_.deadlocks_detected = deadlocks_.detected();
-    result_.deadlocks_resolved = deadlocks_.resolved();
-    const double agv_steps = static_cast<double>(size()) * config_.iterations * config_.candidates.horizon;
-    result_.working_rate = agv_steps == 0 ? 0 : moved_steps_ / agv_steps;
-  }
-
- private:
-  int goal_of(const AgvState& agv) const {
-    if (!agv.task) return -1;
-    return plant_.index_of(agv.loaded ? agv.task->dropoff : agv.task->pickup);
-  }
-  std::vector<int> ids_now() const {
-    std::vector<int> ids;
-    for (const AgvState& agv : fleet_) ids.push_back(plant_.node(agv.node).id);
-    return ids;
-  }
-  // After every step (and at t = 0): load at the pick-up, complete at the drop-off, then take
-  // the next task at once.
-  void arrive(int t) {
-    for (int i = 0; i < size(); ++i) {
-      AgvState& agv = fleet_[i];
-      while (true) {
-        if (!agv.task) {
-          agv.task = tasks_.next();
-          agv.loaded = false;
-          if (!agv.task) break;
-          result_.tasks_used.push_back(*agv.task);
-          result_.events.push_back({t, i, "assigned", agv.task->id});
-        }
-        const int id = plant_.node(agv.node).id;
-        if (!agv.loaded && id == agv.task->pickup) {
-          agv.loaded = true;
-          result_.events.push_back({t, i, "picked_up", agv.task->id});
-        }
-        if (agv.loaded && id == agv.task->dropoff) {
-          result_.events.push_back({t, i, "completed", agv.task->id});
-          ++result_.completed_tasks;
-          agv.task.reset();
-          continue;
-        }
-        break;
-      }
-    }
-  }
-
-  const Plant& plant_;
-  const DistanceTable& distances_;
-  const SimulationConfig& config_;
-  SimulationResult& result_;
-  TaskSource tasks_;
-  DeadlockTracker deadlocks_;
-  std::vector<AgvState> fleet_;
-  std::vector<bool> moved_;
-  long moved_steps_ = 0;
-};
-
 ControllerSetup controller_setup(const SimulationConfig& config) {
   return {config.agvs, config.seed, config.candidates, config.traffic, config.dump_problems};
 }
@@ -181,6 +58,7 @@ ControllerSetup controller_setup(const SimulationConfig& config) {
 SimulationResult simulate(const Plant& plant, Controller& controller, const SimulationConfig& config,
                           const ProgressCallback& progress) {
   check_config(config);
+  check_faults(config.faults, plant, config.agvs);
   const DistanceTable distances(plant);
   SimulationResult result;
   result.config = config;
@@ -192,23 +70,18 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
   const int horizon = config.candidates.horizon;
   for (int period = 0; period < config.iterations; ++period) {
     world.begin_period();
-    std::vector<int> goals;
+    const std::vector<int> goals = world.goals();
     double solve_ms = 0;
     int problem_size = 0;
     for (int t = 0; t < horizon;) {
-      const FleetSnapshot fleet = world.snapshot(period, period * horizon + t);
-      if (t == 0)
-        for (const AgvStatus& agv : fleet.agvs()) goals.push_back(agv.goal);
+      const FleetSnapshot fleet = world.snapshot_for_planning(period, period * horizon + t);
       const PlannedMoves moves = controller.plan(fleet);
       solve_ms += moves.solve_ms;
       problem_size += moves.problem_size;
       result.fallbacks += moves.fallback;
       result.limit_hits += moves.hit_limit;
-      for (int s = 0; s < moves.steps() && t < horizon; ++s, ++t) {
-        std::vector<int> after(world.size());
-        for (int i = 0; i < world.size(); ++i) after[i] = moves.nodes[i][s];
-        world.step(after, period * horizon + t + 1);
-      }
+      world.follow(fleet, moves);
+      for (int s = 0; s < moves.steps() && t < horizon; ++s, ++t) world.step(period * horizon + t + 1);
     }
     result.solve_ms.push_back(solve_ms);
     result.problem_sizes.push_back(problem_size);
@@ -216,6 +89,10 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
     if (progress) progress(period + 1, config.iterations, result.completed_tasks);
   }
   world.finish();
+  if (config.faults.any()) {
+    result.faults_summary = faults_json(config.faults, result.faults, plant);
+    result.faults_trace = fault_trace_json(config.faults, result.faults, plant);
+  }
   return result;
 }
 
@@ -258,7 +135,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
   }
   if (!r.problem_sizes.empty()) mean_size /= r.problem_sizes.size();
   const auto max_ms = r.solve_ms.empty() ? 0.0 : *std::max_element(r.solve_ms.begin(), r.solve_ms.end());
-  return {{"solver", r.solver},
+  nlohmann::json summary = {{"solver", r.solver},
           {"agvs", r.config.agvs},
           {"iterations", r.config.iterations},
           {"horizon", r.config.candidates.horizon},
@@ -276,6 +153,8 @@ nlohmann::json summary_json(const SimulationResult& r) {
           {"problem_size", {{"mean", mean_size}, {"max", max_size}}},
           {"solve_ms",
            {{"mean", mean}, {"p50", percentile(r.solve_ms, 0.5)}, {"p99", percentile(r.solve_ms, 0.99)}, {"max", max_ms}}}};
+  if (!r.faults_summary.is_null()) summary["faults"] = r.faults_summary;
+  return summary;
 }
 
 nlohmann::json trace_json(const SimulationResult& r) {
@@ -294,13 +173,15 @@ nlohmann::json trace_json(const SimulationResult& r) {
   nlohmann::json marks = nlohmann::json::array();
   for (const DeadlockMark& m : r.deadlock_periods)
     marks.push_back({{"period", m.period}, {"t", m.period * r.config.candidates.horizon}, {"agvs", m.agvs}});
-  return {{"format", "agvroute-trace/1"},
-          {"step_seconds", 1.0 / r.config.speed_mps},
-          {"horizon", r.config.candidates.horizon},
-          {"positions", positions},
-          {"tasks", tasks},
-          {"events", events},
-          {"deadlock_periods", marks}};
+  nlohmann::json trace = {{"format", "agvroute-trace/1"},
+                           {"step_seconds", 1.0 / r.config.speed_mps},
+                           {"horizon", r.config.candidates.horizon},
+                           {"positions", positions},
+                           {"tasks", tasks},
+                           {"events", events},
+                           {"deadlock_periods", marks}};
+  if (!r.faults_trace.is_null()) trace["faults"] = r.faults_trace;
+  return trace;
 }
 
 }  // namespace agvroute

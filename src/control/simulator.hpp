@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "control/controller.hpp"
+#include "control/faults.hpp"
 #include "control/tasks.hpp"
 #include "plant/plant.hpp"
 #include "routing/candidates.hpp"
@@ -27,6 +28,7 @@ struct SimulationConfig {
   int iterations = 500;
   CandidateOptions candidates;      // the controller's problem; candidates.horizon = steps per period
   TrafficPolicyOptions traffic;     // the controller's traffic policies (deadlock-aware objective)
+  FaultConfig faults;               // what goes wrong on the floor (control/faults.hpp); none by default
   std::uint64_t seed = 1;
   double speed_mps = 0.5;           // one 1 m arc per 1/speed seconds
   std::vector<int> start_nodes;     // node numbers (Node::id); empty = distinct nodes drawn from the seed
@@ -42,7 +44,7 @@ struct DeadlockMark {
 
 struct Event {
   int t = 0, agv = 0;
-  std::string type;  // assigned | picked_up | completed
+  std::string type;  // assigned | picked_up | completed | released (handed back by a broken-down AGV)
   int task = 0;
 };
 
@@ -64,7 +66,10 @@ struct SimulationResult {
   std::vector<std::vector<int>> positions;  // node numbers (Node::id), t = 0 .. iterations * horizon
   std::shared_ptr<const NodeIdTable> node_ids;  // number -> id for string-id plants, else null
   std::vector<Task> tasks_used;
-  std::vector<Event> events;
+  std::vector<Event> events;  // assigned | picked_up | completed | released
+  FaultLog faults;
+  // With faults on: summary.json's and trace.json's "faults" objects (null otherwise).
+  nlohmann::json faults_summary, faults_trace;
 };
 
 using ProgressCallback = std::function<void(int period_done, int periods, int completed_tasks)>;

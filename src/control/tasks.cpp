@@ -51,6 +51,11 @@ TaskSource::TaskSource(const Plant& plant, std::uint64_t seed, std::optional<std
     : plant_(plant), seed_(seed), tasks_(std::move(tasks)) {}
 
 std::optional<Task> TaskSource::next() {
+  if (!returned_.empty()) {
+    const Task task = returned_.front();
+    returned_.erase(returned_.begin());
+    return task;
+  }
   if (tasks_) {
     if (next_ >= tasks_->size()) return std::nullopt;
     return (*tasks_)[next_++];

@@ -27,8 +27,11 @@ class TaskSource {
  public:
   TaskSource(const Plant& plant, std::uint64_t seed, std::optional<std::vector<Task>> tasks);
   std::optional<Task> next();
+  // A task handed back (its AGV broke down before the pick-up): it is the next one handed out.
+  void give_back(const Task& task) { returned_.push_back(task); }
 
  private:
+  std::vector<Task> returned_;
   const Plant& plant_;
   std::uint64_t seed_;
   std::optional<std::vector<Task>> tasks_;

@@ -306,6 +306,11 @@ RoutingProblem build_problem(const Plant& plant, const DistanceTable& distances,
       surcharge[c.arc] = std::max(surcharge[c.arc], c.surcharge);
     }
     PrefixSet routes(plant, agv, closed, restricted, aware);
+    if (aware && r.immobile) {  // broken down: it stays where it is
+      problem.routes.push_back(
+          priced_group(plant, distances, agv, options, surcharge, restricted, aware, routes.prefixes()));
+      continue;
+    }
     add_goal_routes(plant, agv, options, closed, restricted, aware, routes);
     // Evasion and siding routes only where roads are two-way: on one-way roads nobody meets
     // head-on, and there the extra routes only cost tasks (docs/deadlocks.md).

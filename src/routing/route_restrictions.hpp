@@ -26,8 +26,12 @@ struct RouteRestrictions {
   // Give way: the AGV's goal routes are cut before they run onto `keep_clear`, its weight
   // drops to CandidateOptions::yield_weight, and routes that end on `keep_clear` cost more.
   bool give_way = false;
+  // The AGV cannot move (broken down): its only route is to stay put.
+  bool immobile = false;
 
-  bool empty() const { return closed_arcs.empty() && no_stop.empty() && keep_clear.empty() && !give_way; }
+  bool empty() const {
+    return closed_arcs.empty() && no_stop.empty() && keep_clear.empty() && !give_way && !immobile;
+  }
 };
 
 }  // namespace agvroute

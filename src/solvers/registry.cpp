@@ -72,11 +72,11 @@ Entry annealer(const std::string& name, SamplerKind sampler, bool reverse, bool 
 // Add a solver here: its entry says what it is and how to make it.
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> table = {
-      {{"greedy", SolverKind::heuristic},
+      {{"greedy", SolverKind::heuristic, SamplerKind::none, false, false, {}},
        [](const SolverInfo&, const SolverOptions&) {
          return std::make_unique<GreedySolver>("greedy", GreedyTieBreak::more_routes_left_yields);
        }},
-      {{"greedy-literal", SolverKind::heuristic},
+      {{"greedy-literal", SolverKind::heuristic, SamplerKind::none, false, false, {}},
        [](const SolverInfo&, const SolverOptions&) {
          return std::make_unique<GreedySolver>("greedy-literal", GreedyTieBreak::higher_index_yields);
        }},

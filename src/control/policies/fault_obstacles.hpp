@@ -1,0 +1,16 @@
+#pragma once
+// Faults as obstacles (control/faults.hpp): the controller plans from what it sees. A
+// broken-down AGV gets only its stay-put route and its node is closed to everyone else; a
+// blocked node or road segment is closed to everyone. In d*, each closed arc costs the steps it
+// is expected to stay closed, so an AGV waits for a short block and goes round a long one,
+// as a fleet manager re-routes around a vehicle that reports an error.
+#include "control/traffic_policy.hpp"
+
+namespace agvroute {
+
+class FaultObstacles final : public TrafficPolicy {
+ public:
+  void apply(const FleetSnapshot& fleet, TrafficDecisions& decisions) override;
+};
+
+}  // namespace agvroute

@@ -1,0 +1,234 @@
+#include "control/world.hpp"
+
+#include <algorithm>
+
+#include "control/checker.hpp"
+#include "control/interlock.hpp"
+#include "control/seed_streams.hpp"
+#include "util/rng.hpp"
+
+namespace agvroute {
+
+World::World(const Plant& plant, const DistanceTable& distances, const SimulationConfig& config,
+             SimulationResult& result)
+    : plant_(plant), distances_(distances), config_(config), result_(result),
+      tasks_(plant, config.seed, config.tasks), deadlocks_(config.agvs),
+      faults_(config.faults, plant, config.agvs, derive_seed(config.seed, seed_stream::faults), 1.0 / config.speed_mps) {
+  for (int start : choose_start_nodes(plant, config)) fleet_.push_back({start, std::nullopt, false, 0, {}, -1});
+  result_.positions.push_back(numbers_now());
+  arrive(0);
+  if (config.faults.latency_steps > 0) history_.push_back(status(0));
+}
+
+std::vector<AgvStatus> World::status(int time) const {
+  std::vector<AgvStatus> agvs;
+  for (std::size_t i = 0; i < fleet_.size(); ++i) {
+    const AgvState& agv = fleet_[i];
+    AgvStatus& s = agvs.emplace_back();
+    s.node = agv.node;
+    s.goal = goal_of(agv);
+    s.loaded = agv.loaded;
+    s.stall_periods = agv.stall_periods;
+    s.broken_steps = faults_.broken_steps(static_cast<int>(i), time + 1);
+    if (agv.task && !agv.loaded) s.next_goal = plant_.index_of(agv.task->dropoff);
+  }
+  return agvs;
+}
+
+std::vector<int> World::goals() const {
+  std::vector<int> goals;
+  for (const AgvState& agv : fleet_) goals.push_back(goal_of(agv));
+  return goals;
+}
+
+FleetSnapshot World::snapshot(int period, int time) const {
+  return FleetSnapshot(plant_, distances_, period, time, status(time), faults_.blocked_at(time + 1));
+}
+
+FleetSnapshot World::snapshot_for_planning(int period, int time) const {
+  if (history_.empty()) return snapshot(period, time);
+  const int seen = std::max(0, time - config_.faults.latency_steps);
+  return FleetSnapshot(plant_, distances_, period, seen, history_.front(), faults_.blocked_at(seen + 1));
+}
+
+void World::follow(const FleetSnapshot& planned_from, const PlannedMoves& moves) {
+  for (int i = 0; i < size(); ++i) {
+    AgvState& agv = fleet_[i];
+    agv.plan.assign(1, planned_from.agv(i).node);
+    agv.plan.insert(agv.plan.end(), moves.nodes[i].begin(), moves.nodes[i].end());
+    const auto here = std::find(agv.plan.begin(), agv.plan.end(), agv.node);
+    agv.cursor = here == agv.plan.end() ? -1 : static_cast<int>(here - agv.plan.begin());
+  }
+}
+
+int World::wanted(const AgvState& agv) const {
+  if (agv.cursor < 0) return agv.node;
+  return agv.plan[std::min<std::size_t>(agv.cursor + 1, agv.plan.size() - 1)];
+}
+
+void World::step(int t) {
+  now_ = t;
+  faults_.draw(t, result_.faults);
+  const int n = size();
+  std::vector<int> before(n), want(n);
+  std::vector<bool> may_move(n);
+  for (int i = 0; i < n; ++i) {
+    before[i] = fleet_[i].node;
+    want[i] = wanted(fleet_[i]);
+    may_move[i] = !faults_.delayed(i) && !faults_.broken(i, t);
+    if (want[i] != before[i] && faults_.delayed(i) && !faults_.broken(i, t)) result_.faults.delays.push_back({t, i});
+  }
+  const bool blocking = !config_.faults.blocked.empty();
+  const InterlockResult moved =
+      interlock(plant_, {&before, &want, &may_move, blocking ? &faults_.node_blocked(t) : nullptr,
+                         blocking ? &faults_.segment_blocked(t) : nullptr});
+  for (int i = 0; i < n; ++i) {
+    AgvState& agv = fleet_[i];
+    agv.node = moved.after[i];
+    if (moved.held[i]) result_.faults.holds.push_back({t, i});
+    if (agv.node != before[i]) {
+      moved_[i] = true;
+      ++moved_steps_;
+    }
+    if (agv.cursor >= 0 && agv.cursor + 1 < static_cast<int>(agv.plan.size()) && agv.node == agv.plan[agv.cursor + 1])
+      ++agv.cursor;
+  }
+  std::vector<bool> jumped(n, false);
+  manual_moves(t, jumped);
+  std::vector<int> after(n);
+  for (int i = 0; i < n; ++i) after[i] = fleet_[i].node;
+  result_.collisions += count_step_violations(plant_, before, after, &jumped);
+  result_.positions.push_back(numbers_now());
+  release_tasks(t);
+  arrive(t);
+  if (!history_.empty() || config_.faults.latency_steps > 0) {
+    history_.push_back(status(t));
+    while (static_cast<int>(history_.size()) > config_.faults.latency_steps + 1) history_.pop_front();
+  }
+}
+
+// An operator puts an AGV down on another node, if nobody is there.
+void World::manual_moves(int t, std::vector<bool>& jumped) {
+  for (const ManualMove& m : config_.faults.manual_moves) {
+    if (m.t != t) continue;
+    const bool free = std::none_of(fleet_.begin(), fleet_.end(), [&](const AgvState& a) { return a.node == m.node; });
+    result_.faults.manual_moves.push_back({t, m.agv, m.node, free});
+    if (!free) continue;
+    fleet_[m.agv].node = m.node;
+    fleet_[m.agv].cursor = -1;  // off its plan until the next one
+    jumped[m.agv] = true;
+  }
+}
+
+// A broken-down AGV that has not picked up its task hands it back after release_after_steps.
+void World::release_tasks(int t) {
+  const int after = config_.faults.release_after_steps;
+  if (after <= 0) return;
+  for (int i = 0; i < size(); ++i) {
+    AgvState& agv = fleet_[i];
+    if (!agv.task || agv.loaded || !faults_.broken(i, t + 1) || t - faults_.broken_since(i) + 1 < after) continue;
+    result_.events.push_back({t, i, "released", agv.task->id});
+    ++result_.faults.released_tasks;
+    tasks_.give_back(*agv.task);
+    agv.task.reset();
+  }
+}
+
+void World::end_period(int period, const std::vector<int>& goals) {
+  std::vector<int> stalls(size());
+  for (int i = 0; i < size(); ++i) {
+    const bool had_task = goals[i] >= 0;
+    fleet_[i].stall_periods = had_task && !moved_[i] ? fleet_[i].stall_periods + 1 : 0;
+    result_.max_stall_periods = std::max(result_.max_stall_periods, fleet_[i].stall_periods);
+    stalls[i] = fleet_[i].stall_periods;
+  }
+  const FleetSnapshot now = snapshot(period + 1, now_);
+  std::vector<int> goals_now(size());
+  for (int i = 0; i < size(); ++i) goals_now[i] = now.agv(i).goal;
+  const std::vector<int> waits_for = wait_for_graph(now, moved_);
+  if (config_.faults.any()) {
+    const std::vector<bool> bound = fault_bound(now, waits_for);
+    for (int i = 0; i < size(); ++i) {
+      AgvState& agv = fleet_[i];
+      agv.unexplained_stall = fleet_[i].stall_periods > 0 && !bound[i] ? agv.unexplained_stall + 1 : 0;
+      result_.faults.max_stall_not_fault_bound = std::max(result_.faults.max_stall_not_fault_bound, agv.unexplained_stall);
+    }
+  }
+  std::vector<int> involved =
+      deadlocks_.update(waits_for, deadlocked_agvs(waits_for, goals_now, stalls, config_.deadlock_wait));
+  if (!involved.empty()) result_.deadlock_periods.push_back({period, std::move(involved)});
+}
+
+// Broken down (in the last period), or waiting along a chain that ends at a broken-down AGV or
+// before a blocked node.
+std::vector<bool> World::fault_bound(const FleetSnapshot& now, const std::vector<int>& waits_for) const {
+  const int n = size();
+  std::vector<bool> blocked_node(plant_.num_nodes(), false);
+  for (const BlockedResource& b : now.blocked())
+    if (b.node >= 0) blocked_node[b.node] = true;
+  const int horizon = config_.candidates.horizon;
+  std::vector<bool> bound(n, false);
+  for (int i = 0; i < n; ++i) {
+    int k = i;
+    for (int hops = 0; k >= 0 && hops <= n; ++hops) {
+      const int next = now.preferred_next(k);
+      if (faults_.broken_steps(k, now_) > 0 || faults_.broken(k, now_ - horizon + 1) ||
+          (next >= 0 && blocked_node[next])) {
+        bound[i] = true;
+        break;
+      }
+      k = waits_for[k];
+    }
+  }
+  return bound;
+}
+
+void World::finish() {
+  result_.deadlocks_detected = deadlocks_.detected();
+  result_.deadlocks_resolved = deadlocks_.resolved();
+  const double agv_steps = static_cast<double>(size()) * config_.iterations * config_.candidates.horizon;
+  result_.working_rate = agv_steps == 0 ? 0 : moved_steps_ / agv_steps;
+}
+
+int World::goal_of(const AgvState& agv) const {
+  if (!agv.task) return -1;
+  return plant_.index_of(agv.loaded ? agv.task->dropoff : agv.task->pickup);
+}
+
+std::vector<int> World::numbers_now() const {
+  std::vector<int> numbers;
+  for (const AgvState& agv : fleet_) numbers.push_back(plant_.node(agv.node).id);
+  return numbers;
+}
+
+// After every step (and at t = 0): load at the pick-up, complete at the drop-off, then take the
+// next task at once (a broken-down AGV takes none).
+void World::arrive(int t) {
+  for (int i = 0; i < size(); ++i) {
+    AgvState& agv = fleet_[i];
+    while (true) {
+      if (!agv.task) {
+        if (faults_.broken(i, t + 1)) break;
+        agv.task = tasks_.next();
+        agv.loaded = false;
+        if (!agv.task) break;
+        result_.tasks_used.push_back(*agv.task);
+        result_.events.push_back({t, i, "assigned", agv.task->id});
+      }
+      const int number = plant_.node(agv.node).id;
+      if (!agv.loaded && number == agv.task->pickup) {
+        agv.loaded = true;
+        result_.events.push_back({t, i, "picked_up", agv.task->id});
+      }
+      if (agv.loaded && number == agv.task->dropoff) {
+        result_.events.push_back({t, i, "completed", agv.task->id});
+        ++result_.completed_tasks;
+        agv.task.reset();
+        continue;
+      }
+      break;
+    }
+  }
+}
+
+}  // namespace agvroute

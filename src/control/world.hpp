@@ -1,0 +1,73 @@
+#pragma once
+// The simulated floor (used by control/simulator.cpp): where every AGV is, its task, the faults
+// that hit it, and the record of it all in a SimulationResult. The world executes plans step by
+// step through the interlock (control/interlock.hpp), so what it executes is collision-free
+// whatever the plan and the faults.
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include "control/controller.hpp"
+#include "control/deadlock.hpp"
+#include "control/faults.hpp"
+#include "control/simulator.hpp"
+#include "control/tasks.hpp"
+
+namespace agvroute {
+
+class World {
+ public:
+  World(const Plant& plant, const DistanceTable& distances, const SimulationConfig& config, SimulationResult& result);
+  int size() const { return static_cast<int>(fleet_.size()); }
+
+  // The fleet as the controller sees it at `time`: as it was `latency_steps` earlier.
+  FleetSnapshot snapshot_for_planning(int period, int time) const;
+  // Each AGV's goal now (node index, -1: none).
+  std::vector<int> goals() const;
+  // The fleet as it is now.
+  FleetSnapshot snapshot(int period, int time) const;
+
+  // Takes a plan made from `planned_from`: each AGV follows its planned path from where it is now.
+  void follow(const FleetSnapshot& planned_from, const PlannedMoves& moves);
+  // Step t (t >= 1): faults, the interlock, manual moves, arrivals and task hand-outs.
+  void step(int t);
+
+  void begin_period() { moved_.assign(size(), false); }
+  // Stall counts and deadlocks at the end of a period; `goals` are the goals it began with.
+  void end_period(int period, const std::vector<int>& goals);
+  void finish();
+
+ private:
+  struct AgvState {
+    int node = 0;  // index
+    std::optional<Task> task;
+    bool loaded = false;
+    int stall_periods = 0;
+    std::vector<int> plan;  // planned path, from the node it was planned from
+    int cursor = -1;        // its place on the plan, -1: off the plan (it waits)
+    int unexplained_stall = 0;  // stalled periods no fault explains (FaultLog::max_stall_not_fault_bound)
+  };
+  std::vector<bool> fault_bound(const FleetSnapshot& now, const std::vector<int>& waits_for) const;
+  std::vector<AgvStatus> status(int time) const;
+  int goal_of(const AgvState& agv) const;
+  std::vector<int> numbers_now() const;
+  int wanted(const AgvState& agv) const;
+  void manual_moves(int t, std::vector<bool>& jumped);
+  void release_tasks(int t);
+  void arrive(int t);
+
+  const Plant& plant_;
+  const DistanceTable& distances_;
+  const SimulationConfig& config_;
+  SimulationResult& result_;
+  TaskSource tasks_;
+  DeadlockTracker deadlocks_;
+  FaultModel faults_;
+  std::vector<AgvState> fleet_;
+  std::deque<std::vector<AgvStatus>> history_;  // the last latency_steps + 1 states
+  std::vector<bool> moved_;
+  long moved_steps_ = 0;
+  int now_ = 0;
+};
+
+}  // namespace agvroute
