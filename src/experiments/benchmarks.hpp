@@ -38,4 +38,19 @@ struct QualityBenchConfig {
 };
 void run_quality_bench(const QualityBenchConfig& config, std::FILE* out);
 
+// How each controller degrades under faults (control/faults.hpp): per plant and controller, a
+// fault-free run, runs at each per-step delay probability and runs at breakdown rates chosen so
+// that on average `agvs_down` AGVs are down at once. Writes a markdown table to `out` and, if
+// `csv` is not empty, one CSV line per run.
+struct FaultsBenchConfig {
+  std::vector<std::pair<std::string, Plant>> plants;
+  std::vector<std::string> controllers = {"greedy", "exact", "sa-onehot", "sqa-reverse", "pibt"};
+  std::vector<double> delay_probs = {0.01, 0.05, 0.10, 0.20};
+  std::vector<double> agvs_down = {1, 3};
+  SimulationConfig simulation;  // faults are set per run; breakdown durations from here
+  SolverOptions solver_options;
+  std::string csv;
+};
+void run_faults_bench(const FaultsBenchConfig& config, std::FILE* out);
+
 }  // namespace agvroute::experiments
