@@ -83,6 +83,9 @@ if(AGVROUTE_BUILD_TESTS)
     add_test(NAME e2e.replay_in_chromium
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/e2e/replay.test.mjs
         --agvroute $<TARGET_FILE:agvroute> --work ${CMAKE_BINARY_DIR}/e2e-replay)
+    add_test(NAME e2e.replay_faults_in_chromium
+      COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/e2e/faults.test.mjs
+        --agvroute $<TARGET_FILE:agvroute> --work ${CMAKE_BINARY_DIR}/e2e-faults)
     add_test(NAME e2e.replay_string_ids_in_chromium
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/e2e/replay.test.mjs
         --agvroute $<TARGET_FILE:agvroute> --work ${CMAKE_BINARY_DIR}/e2e-replay-string-ids
@@ -91,8 +94,10 @@ if(AGVROUTE_BUILD_TESTS)
     message(WARNING "node not found: the end-to-end replay test will fail (run scripts/setup.sh)")
     add_test(NAME e2e.replay_in_chromium COMMAND ${CMAKE_COMMAND} -E false)
     add_test(NAME e2e.replay_string_ids_in_chromium COMMAND ${CMAKE_COMMAND} -E false)
+    add_test(NAME e2e.replay_faults_in_chromium COMMAND ${CMAKE_COMMAND} -E false)
   endif()
-  set_tests_properties(e2e.replay_in_chromium e2e.replay_string_ids_in_chromium PROPERTIES TIMEOUT 300)
+  set_tests_properties(e2e.replay_in_chromium e2e.replay_string_ids_in_chromium e2e.replay_faults_in_chromium
+    PROPERTIES TIMEOUT 300)
   # The reproduction pipeline in its --quick mode (src/experiments/, tools/plot_results.py):
   # it fails unless every CSV, figure and a report matching the CSVs is written.
   add_test(NAME experiment.reproduce_quick

@@ -39,7 +39,7 @@ std::string plant_svg(const Plant& plant, const SvgOptions& options = {});
 
 // A simulation directory, read and checked: positions are node indices.
 struct ReplayEvent {
-  enum Type { kAssigned = 0, kPickedUp = 1, kCompleted = 2 };
+  enum Type { kAssigned = 0, kPickedUp = 1, kCompleted = 2, kReleased = 3 };
   int t = 0, agv = 0;
   Type type = kAssigned;
   int task = 0;
@@ -47,6 +47,7 @@ struct ReplayEvent {
 };
 struct Replay {
   Plant plant;
+  nlohmann::json faults;  // trace.json's "faults" (control/faults.hpp), or null
   int horizon = 1;
   double step_seconds = 1;
   std::vector<std::vector<int>> positions;  // [t][agv], t = 0 .. steps

@@ -93,10 +93,12 @@ std::vector<ReplayEvent> read_events(const Plant& plant, const json& trace, int 
       event.type = ReplayEvent::kAssigned;
       if (handed_out >= tasks->size()) fail_input(file, where + "more \"assigned\" events than tasks");
       current[event.agv] = static_cast<int>(handed_out++);
-    } else if (type_name == "picked_up" || type_name == "completed") {
-      event.type = type_name == "picked_up" ? ReplayEvent::kPickedUp : ReplayEvent::kCompleted;
+    } else if (type_name == "picked_up" || type_name == "completed" || type_name == "released") {
+      event.type = type_name == "picked_up" ? ReplayEvent::kPickedUp
+                   : type_name == "completed" ? ReplayEvent::kCompleted
+                                              : ReplayEvent::kReleased;
     } else {
-      fail_input(file, where + "\"type\" must be assigned, picked_up or completed");
+      fail_input(file, where + "\"type\" must be assigned, picked_up, completed or released");
     }
     if (current[event.agv] < 0) fail_input(file, fmt::format("{}AGV {} holds no task", where, event.agv));
     const json& task = (*tasks)[current[event.agv]];
@@ -107,7 +109,7 @@ std::vector<ReplayEvent> read_events(const Plant& plant, const json& trace, int 
                                    task.at("id").get<int>()));
     event.pickup = node_index(plant, task.value("pickup", json()), file, task_where + ".pickup");
     event.dropoff = node_index(plant, task.value("dropoff", json()), file, task_where + ".dropoff");
-    if (event.type == ReplayEvent::kCompleted) current[event.agv] = -1;
+    if (event.type == ReplayEvent::kCompleted || event.type == ReplayEvent::kReleased) current[event.agv] = -1;
     out.push_back(event);
   }
   return out;
@@ -159,7 +161,7 @@ Replay load_replay(const std::filesystem::path& simdir) {
   const std::filesystem::path plant_file = simdir / "plant.json", trace_file = simdir / "trace.json",
                               summary_file = simdir / "summary.json";
   read_required_json(plant_file);  // a missing plant is reported as such, not as unreadable
-  Replay replay{Plant::load(plant_file), 1, 1, {}, {}, {}};
+  Replay replay{Plant::load(plant_file), nullptr, 1, 1, {}, {}, {}};
   const json trace = read_required_json(trace_file);
   const std::string trace_name = trace_file.string();
   if (!trace.is_object() || trace.value("format", "") != "agvroute-trace/1")
@@ -172,6 +174,7 @@ Replay load_replay(const std::filesystem::path& simdir) {
   replay.step_seconds = step_seconds->get<double>();
   replay.positions = read_positions(replay.plant, trace, trace_name);
   replay.events = read_events(replay.plant, trace, replay.agvs(), replay.steps(), trace_name);
+  if (auto faults = trace.find("faults"); faults != trace.end() && faults->is_object()) replay.faults = *faults;
 
   replay.summary = read_required_json(summary_file);
   const std::string summary_name = summary_file.string();
@@ -214,7 +217,24 @@ std::string replay_html(const Replay& replay) {
   for (const ReplayEvent& e : replay.events)
     for (int value : {e.t, e.agv, static_cast<int>(e.type), e.task, e.pickup, e.dropoff}) events.push_back(value);
 
+  // Faults to mark: broken-down AGVs [agv, from, to] and blocked nodes/segments [kind, index, from, to]
+  // (kind 0 node, 1 segment), steps from..to-1. Entries that do not fit the plant are left out.
+  json broken = json::array(), blocked = json::array();
+  if (replay.faults.is_object()) {
+    for (const auto& b : replay.faults.value("breakdowns", json::array()))
+      if (b.is_object() && b.value("agv", -1) >= 0 && b.value("agv", -1) < replay.agvs())
+        broken.push_back({b.value("agv", 0), b.value("from", 0), b.value("to", 0)});
+    for (const auto& w : replay.faults.value("blocked", json::array())) {
+      if (!w.is_object()) continue;
+      const int node = w.contains("node") ? plant.find(w["node"]) : -1;
+      const int segment = w.value("segment", -1);
+      if (node >= 0) blocked.push_back({0, node, w.value("from", 0), w.value("to", 0)});
+      else if (segment >= 0 && segment < plant.num_segments()) blocked.push_back({1, segment, w.value("from", 0), w.value("to", 0)});
+    }
+  }
   const json data = {{"title", plant.name().empty() ? "plant" : plant.name()},
+                     {"broken", broken},
+                     {"blocked", blocked},
                      {"summary", replay.summary},
                      {"agvs", replay.agvs()},
                      {"steps", replay.steps()},
