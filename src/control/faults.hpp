@@ -89,8 +89,9 @@ struct FaultLog {
   std::vector<Breakdown> breakdowns;
   std::vector<Move> manual_moves;
   int released_tasks = 0;
-  // The longest stall of an AGV whose waiting no fault explains: it is not broken down and its
-  // wait-for chain (control/deadlock.hpp) leads neither to a broken-down AGV nor onto a blocked node.
+  // The longest stall of an AGV whose waiting no fault explains directly: it is not broken down,
+  // and it does not wait right behind a broken-down AGV or a blocked node (its preferred next node
+  // is neither). AGVs queued further back count: a fault that jams the fleet shows here.
   int max_stall_not_fault_bound = 0;
 };
 

@@ -159,26 +159,19 @@ void World::end_period(int period, const std::vector<int>& goals) {
   if (!involved.empty()) result_.deadlock_periods.push_back({period, std::move(involved)});
 }
 
-// Broken down (in the last period), or waiting along a chain that ends at a broken-down AGV or
-// before a blocked node.
+// Broken down (in the last period), or waiting right behind a broken-down AGV or a blocked node:
+// its preferred next node is one of those.
 std::vector<bool> World::fault_bound(const FleetSnapshot& now, const std::vector<int>& waits_for) const {
   const int n = size();
   std::vector<bool> blocked_node(plant_.num_nodes(), false);
   for (const BlockedResource& b : now.blocked())
     if (b.node >= 0) blocked_node[b.node] = true;
   const int horizon = config_.candidates.horizon;
+  auto broken = [&](int k) { return faults_.broken_steps(k, now_) > 0 || faults_.broken(k, now_ - horizon + 1); };
   std::vector<bool> bound(n, false);
   for (int i = 0; i < n; ++i) {
-    int k = i;
-    for (int hops = 0; k >= 0 && hops <= n; ++hops) {
-      const int next = now.preferred_next(k);
-      if (faults_.broken_steps(k, now_) > 0 || faults_.broken(k, now_ - horizon + 1) ||
-          (next >= 0 && blocked_node[next])) {
-        bound[i] = true;
-        break;
-      }
-      k = waits_for[k];
-    }
+    const int next = now.preferred_next(i);
+    bound[i] = broken(i) || (next >= 0 && blocked_node[next]) || (waits_for[i] >= 0 && broken(waits_for[i]));
   }
   return bound;
 }
