@@ -155,12 +155,32 @@ void Plant::finish(const std::string& source) {
   if (stations_.size() < 2) fail_input(source, "a plant needs at least two station nodes");
 
   // Every node must reach every station, or an AGV could be stranded with a task it cannot do.
-  DistanceTable distances(*this);
+  // That holds iff every node reaches the first station and it reaches every station: one
+  // backward and one forward search, linear in the plant's size.
+  const int first = stations_.front();
+  auto reached_from_first = [&](bool forward) {
+    std::vector<bool> seen(n, false);
+    std::vector<int> stack{first};
+    seen[first] = true;
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (int a : forward ? out_arcs_[v] : in_arcs_[v]) {
+        const int w = forward ? arcs_[a].to : arcs_[a].from;
+        if (!seen[w]) seen[w] = true, stack.push_back(w);
+      }
+    }
+    return seen;
+  };
+  const std::vector<bool> reaches_first = reached_from_first(false), from_first = reached_from_first(true);
+  auto unreachable = [&](int v, int s) {
+    fail_input(source, "node " + std::to_string(nodes_[v].id) + ": station " + std::to_string(nodes_[s].id) +
+                           " cannot be reached from it");
+  };
+  for (int v = 0; v < n; ++v)
+    if (!reaches_first[v]) unreachable(v, first);
   for (int s : stations_)
-    for (int v = 0; v < n; ++v)
-      if (distances.to_station(v, s) >= DistanceTable::kUnreachable)
-        fail_input(source, "node " + std::to_string(nodes_[v].id) + ": station " +
-                               std::to_string(nodes_[s].id) + " cannot be reached from it");
+    if (!from_first[s]) unreachable(first, s);
 }
 
 Plant Plant::load(const std::filesystem::path& path) {
