@@ -127,6 +127,7 @@ ImportedPlant finish(const Draft& draft, const std::string& source) {
                                      draft.nodes[a.from].id, draft.nodes[a.to].id));
   }
   json edges = json::array();
+  long long nodes_with_midpoints = static_cast<long long>(nodes.size());
   std::vector<bool> written(draft.arcs.size(), false);
   for (const auto& [key, k] : arc_of) {
     if (written[k]) continue;
@@ -140,7 +141,11 @@ ImportedPlant finish(const Draft& draft, const std::string& source) {
       e["bidirectional"] = true;
     }
     edges.push_back(std::move(e));
+    nodes_with_midpoints += a.length - 1;
   }
+  if (nodes_with_midpoints > kMaxImportedNodes)
+    fail_input(source, fmt::format("splitting the roads into 1 m arcs gives {} nodes, more than the limit of {}",
+                                   nodes_with_midpoints, kMaxImportedNodes));
   result.plant = {{"name", draft.name}, {"nodes", nodes}, {"edges", edges}};
   Plant::from_json(result.plant, source);  // the same checks as any plant file
   return result;
@@ -150,14 +155,14 @@ ImportedPlant finish(const Draft& draft, const std::string& source) {
 struct CellGrid {
   int rows = 0, cols = 0;
   std::vector<bool> free, station;
-  int id(int r, int c) const { return r * cols + c; }
+  int id(int r, int c) const { return r * cols + c; }  // < kMaxGridCells, so no overflow
 };
 
 // Free cells become nodes, and each pair of free 4-neighbours a two-way road.
 Draft draft_from_cells(const CellGrid& grid, const std::string& name) {
   Draft draft;
   draft.name = name;
-  std::vector<int> node_of(grid.rows * grid.cols, -1);
+  std::vector<int> node_of(static_cast<std::size_t>(grid.rows) * grid.cols, -1);
   for (int r = 0; r < grid.rows; ++r)
     for (int c = 0; c < grid.cols; ++c)
       if (grid.free[grid.id(r, c)]) {
@@ -182,18 +187,33 @@ Draft draft_from_cells(const CellGrid& grid, const std::string& name) {
 
 std::string stem_of(const std::string& source) { return std::filesystem::path(source).stem().string(); }
 
-int positive_integer(const std::string& text, const std::string& where, const std::string& what) {
+int grid_side(const std::string& text, const std::string& where, const std::string& what) {
   const auto value = parse_integer(text);
-  if (!value || *value < 1 || *value > 100000)
-    fail_input(where, what + " must be a whole number from 1 to 100000, got \"" + text + "\"");
+  if (!value || *value < 1 || *value > kMaxGridSide)
+    fail_input(where, fmt::format("{} must be a whole number from 1 to {}, got \"{}\"", what, kMaxGridSide, text));
   return static_cast<int>(*value);
+}
+
+// Refuses a grid of more than kMaxGridCells cells, or one the file has too few lines for,
+// before anything of that size is allocated.
+void check_grid_size(int rows, int cols, std::size_t lines_left, bool line_per_cell, const std::string& where,
+                     const std::string& source) {
+  const long long cells = static_cast<long long>(rows) * cols;
+  if (cells > kMaxGridCells)
+    fail_input(where, fmt::format("a {}x{} grid has {} cells, more than the limit of {}", rows, cols, cells,
+                                  kMaxGridCells));
+  const long long needed = line_per_cell ? cells : rows;
+  if (static_cast<long long>(lines_left) < needed)
+    fail_input(source, fmt::format("the file has {} {} lines after the header, the {}x{} grid needs {} (file cut short?)",
+                                   lines_left, line_per_cell ? "cell" : "map row", rows, cols, needed));
 }
 
 // Reads `rows` map rows of `cols` characters starting at lines[first]; `kind` classifies a
 // character as 'free', 'station', 'blocked' or 0 for unknown.
 CellGrid read_cell_rows(const std::vector<Line>& lines, std::size_t first, int rows, int cols,
                         char (*kind)(char), const std::string& source) {
-  CellGrid grid{rows, cols, std::vector<bool>(rows * cols, false), std::vector<bool>(rows * cols, false)};
+  const std::size_t cells = static_cast<std::size_t>(rows) * cols;
+  CellGrid grid{rows, cols, std::vector<bool>(cells, false), std::vector<bool>(cells, false)};
   for (int r = 0; r < rows; ++r) {
     if (first + r >= lines.size())
       fail_input(source, fmt::format("the map has {} of its {} rows (file cut short?)", r, rows));
@@ -236,7 +256,7 @@ ImportedPlant import_movingai(const std::string& text, const std::string& source
   const std::vector<Line> lines = split_lines(text);
   int height = 0, width = 0;
   bool typed = false;
-  std::size_t k = 0;
+  std::size_t k = 0, height_line = 0;
   for (; k < lines.size(); ++k) {
     const auto f = fields(lines[k].text);
     const std::string where = at_line(source, lines[k].number);
@@ -244,13 +264,14 @@ ImportedPlant import_movingai(const std::string& text, const std::string& source
     if (f[0] == "map" && f.size() == 1) break;
     if (f.size() != 2) fail_input(where, "expected \"type octile\", \"height H\", \"width W\" or \"map\"");
     if (f[0] == "type") typed = true;
-    else if (f[0] == "height") height = positive_integer(f[1], where, "height");
-    else if (f[0] == "width") width = positive_integer(f[1], where, "width");
+    else if (f[0] == "height") height = grid_side(f[1], where, "height"), height_line = k;
+    else if (f[0] == "width") width = grid_side(f[1], where, "width");
     else fail_input(where, "unknown header line \"" + lines[k].text + "\"");
   }
   if (k == lines.size()) fail_input(source, "no \"map\" line: not a MovingAI map");
   if (!typed || height == 0 || width == 0)
     fail_input(source, "the header needs \"type\", \"height\" and \"width\" lines before \"map\"");
+  check_grid_size(height, width, lines.size() - k - 1, false, at_line(source, lines[height_line].number), source);
   CellGrid grid = read_cell_rows(lines, k + 1, height, width, movingai_kind, source);
   if (std::none_of(grid.station.begin(), grid.station.end(), [](bool s) { return s; })) grid.station = grid.free;
   return finish(draft_from_cells(grid, stem_of(source)), source);
@@ -261,7 +282,7 @@ std::pair<int, int> rhcr_size(const Line& line, const std::string& source) {
   const auto parts = split(line.text, ',');
   const std::string where = at_line(source, line.number);
   if (parts.size() != 2) fail_input(where, "expected \"rows,cols\", got \"" + line.text + "\"");
-  return {positive_integer(parts[0], where, "rows"), positive_integer(parts[1], where, "cols")};
+  return {grid_side(parts[0], where, "rows"), grid_side(parts[1], where, "cols")};
 }
 
 ImportedPlant import_rhcr_map(const std::string& text, const std::string& source) {
@@ -271,6 +292,7 @@ ImportedPlant import_rhcr_map(const std::string& text, const std::string& source
   for (int k = 1; k <= 3; ++k)
     if (!parse_integer(lines[k].text))
       fail_input(at_line(source, lines[k].number), "expected a whole number (endpoints, agents, max time)");
+  check_grid_size(rows, cols, lines.size() - 4, false, at_line(source, lines[0].number), source);
   CellGrid grid = read_cell_rows(lines, 4, rows, cols, kiva_kind, source);
   return finish(draft_from_cells(grid, stem_of(source)), source);
 }
@@ -279,11 +301,9 @@ ImportedPlant import_rhcr_grid(const std::string& text, const std::string& sourc
   const std::vector<Line> lines = split_lines(text);
   if (lines.size() < 3) fail_input(source, "an RHCR .grid starts with \"Grid size (x, y)\", \"rows,cols\" and a header");
   const auto [rows, cols] = rhcr_size(lines[1], source);
+  check_grid_size(rows, cols, lines.size() - 3, true, at_line(source, lines[1].number), source);
   const int cells = rows * cols;
-  if (static_cast<int>(lines.size()) < 3 + cells)
-    fail_input(source, fmt::format("{} cell lines for a {}x{} grid, expected {} (file cut short?)",
-                                   static_cast<int>(lines.size()) - 3, rows, cols, cells));
-  for (std::size_t k = 3 + cells; k < lines.size(); ++k)
+  for (std::size_t k = 3 + static_cast<std::size_t>(cells); k < lines.size(); ++k)
     if (!trim(lines[k].text).empty()) fail_input(at_line(source, lines[k].number), "text after the last cell line");
 
   Draft draft;
@@ -312,9 +332,9 @@ ImportedPlant import_rhcr_grid(const std::string& text, const std::string& sourc
         continue;
       }
       const auto w = parse_double(f[5 + d]);
-      if (!w || *w < 1 || std::floor(*w) != *w)
-        fail_input(where, fmt::format("{} weight \"{}\" must be \"inf\" or a whole number of metres >= 1",
-                                      move_name[d], f[5 + d]));
+      if (!w || !(*w >= 1 && *w <= kMaxRoadMetres) || std::floor(*w) != *w)
+        fail_input(where, fmt::format("{} weight \"{}\" must be \"inf\" or a whole number of metres from 1 to {}",
+                                      move_name[d], f[5 + d], kMaxRoadMetres));
       weights[i][d] = *w;
     }
     if (type == "Obstacle") continue;
@@ -377,6 +397,8 @@ ImportedPlant import_opentcs(const std::string& text, const std::string& source)
     const std::string name = required_attribute(p, "name", source);
     const double x = number_attribute(p, {"positionX", "xPosition"}, source);
     const double y = number_attribute(p, {"positionY", "yPosition"}, source);
+    if (std::abs(x) > kMaxPositionMm || std::abs(y) > kMaxPositionMm)
+      fail_input(xml_where(source, p), fmt::format("position ({}, {}) mm is beyond the limit of +-{} mm", x, y, kMaxPositionMm));
     if (!point_of.emplace(name, static_cast<int>(draft.nodes.size())).second)
       fail_input(xml_where(source, p), "duplicate point name");
     draft.nodes.push_back({static_cast<int>(draft.nodes.size()), x / 1000, y / 1000, false, name});
@@ -394,7 +416,12 @@ ImportedPlant import_opentcs(const std::string& text, const std::string& source)
     if (p->BoolAttribute("locked", false)) continue;  // openTCS routes no vehicle over a locked path
     const DraftNode &a = draft.nodes[from], &b = draft.nodes[to];
     double length_mm = p->Attribute("length") ? number_attribute(p, {"length"}, source) : 0;
-    if (length_mm <= 0) length_mm = 1000 * std::hypot(b.x - a.x, b.y - a.y);
+    const bool straight = length_mm <= 0;
+    if (straight) length_mm = 1000 * std::hypot(b.x - a.x, b.y - a.y);
+    if (length_mm > 1000.0 * kMaxRoadMetres)
+      fail_input(where, fmt::format("{} of {} mm is longer than the limit of {} m for one path",
+                                    straight ? "the straight distance" : "the length", length_mm,
+                                    kMaxRoadMetres));
     const int metres = std::max(1, static_cast<int>(std::lround(length_mm / 1000)));
     const bool forward = !p->Attribute("maxVelocity") || number_attribute(p, {"maxVelocity"}, source) != 0;
     const bool backward = !p->Attribute("maxReverseVelocity") || number_attribute(p, {"maxReverseVelocity"}, source) != 0;
@@ -457,7 +484,37 @@ GridLayout grid_layout(const Plant& plant, const std::string& source) {
 
 }  // namespace
 
+std::string sniff_plant_format(const std::string& text) {
+  std::size_t begin = 0;
+  std::string_view first;
+  while (begin < text.size() && first.empty()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    first = trim(std::string_view(text).substr(begin, end - begin));
+    begin = end + 1;
+  }
+  if (first.starts_with("<")) return "opentcs";
+  if (first.starts_with("Grid size")) return "rhcr-grid";
+  const auto f = fields(first);
+  if (!f.empty() && f[0] == "type") return "movingai";
+  const auto parts = split(first, ',');
+  if (parts.size() == 2 && parse_integer(parts[0]) && parse_integer(parts[1])) return "rhcr-map";
+  return "";
+}
+
 ImportedPlant import_plant(const std::string& text, const std::string& format, const std::string& source) {
+  static const char* const names[][2] = {{"movingai", "a MovingAI map"},
+                                         {"rhcr-grid", "an RHCR .grid"},
+                                         {"rhcr-map", "an RHCR KIVA .map"},
+                                         {"opentcs", "an openTCS XML model"}};
+  auto described = [&](const std::string& f) {
+    for (const auto& [name, text] : names)
+      if (f == name) return std::string(text);
+    return f;
+  };
+  if (const std::string shown = sniff_plant_format(text); !shown.empty() && shown != format && described(format) != format)
+    fail_input(source, fmt::format("this is not {}: it starts like {}; use --from {}", described(format),
+                                   described(shown), shown));
   if (format == "movingai") return import_movingai(text, source);
   if (format == "rhcr-grid") return import_rhcr_grid(text, source);
   if (format == "rhcr-map") return import_rhcr_map(text, source);
@@ -474,11 +531,7 @@ std::string guess_plant_format(const std::filesystem::path& path, const std::str
   if (ext == ".grid") return "rhcr-grid";
   if (ext == ".xml") return "opentcs";
   if (ext == ".json") return "json";
-  if (ext == ".map") {
-    const auto lines = split_lines(text);
-    const bool typed = !lines.empty() && fields(lines[0].text).size() == 2 && fields(lines[0].text)[0] == "type";
-    return typed ? "movingai" : "rhcr-map";
-  }
+  if (ext == ".map") return sniff_plant_format(text) == "movingai" ? "movingai" : "rhcr-map";
   return "";
 }
 

@@ -24,6 +24,13 @@
 //    (<link point="..."/>) is a station.
 // Every importer keeps the largest strongly connected part of the roads (a plant must let
 // every node reach every station) and reports how many nodes it dropped.
+//
+// Limits, checked before anything is allocated (InputError naming the file and line): a grid
+// side (rows, cols, height, width) from 1 to kMaxGridSide, at most kMaxGridCells cells; a
+// road (RHCR weight, openTCS length or straight distance) at most kMaxRoadMetres; openTCS
+// positions within +-kMaxPositionMm; at most kMaxImportedNodes nodes once long roads are split
+// into 1 m arcs. A file whose first line plainly shows another format (an XML tag, "type
+// octile", "Grid size", a KIVA "rows,cols") is refused with the --from to use.
 #include <filesystem>
 #include <string>
 
@@ -33,6 +40,12 @@
 
 namespace agvroute {
 
+inline constexpr int kMaxGridSide = 10000;
+inline constexpr long long kMaxGridCells = 1'048'576;  // 1024 x 1024
+inline constexpr int kMaxRoadMetres = 10000;
+inline constexpr double kMaxPositionMm = 1e9;  // 1000 km
+inline constexpr long long kMaxImportedNodes = 1'048'576;
+
 struct ImportedPlant {
   nlohmann::json plant;   // our plant JSON, already checked by Plant::from_json
   int dropped_nodes = 0;  // cells/points outside the largest strongly connected part
@@ -41,6 +54,8 @@ struct ImportedPlant {
 // `format`: movingai | rhcr-grid | rhcr-map | opentcs. `source` names the file in errors.
 ImportedPlant import_plant(const std::string& text, const std::string& format, const std::string& source);
 ImportedPlant import_plant_file(const std::filesystem::path& path, const std::string& format);
+// The format the text's first non-blank line plainly shows (see above), or "".
+std::string sniff_plant_format(const std::string& text);
 // The format a file's name and first line suggest (.grid, .xml, .map with or without a
 // "type" line), or "" when unsure.
 std::string guess_plant_format(const std::filesystem::path& path, const std::string& text);

@@ -140,7 +140,7 @@ TEST(IoPlant, BadFilesGetOneErrorNamingTheFileAndLineOrElement) {
   EXPECT_EQ(import_error("type octile\nwidth 3\nmap\n...\n", "movingai", "a.map"),
             "a.map: the header needs \"type\", \"height\" and \"width\" lines before \"map\"");
   EXPECT_EQ(import_error("type octile\nheight 0\nwidth 3\nmap\n", "movingai", "a.map"),
-            "a.map: line 2: height must be a whole number from 1 to 100000, got \"0\"");
+            "a.map: line 2: height must be a whole number from 1 to 10000, got \"0\"");
   EXPECT_EQ(import_error("type octile\nheight 1\nwidth 3\nmap\nE@@\n", "movingai", "a.map"),
             "a.map: the largest connected part of the roads (1 nodes) holds 1 station(s); a plant needs at least two");
   // RHCR KIVA .map
@@ -152,13 +152,13 @@ TEST(IoPlant, BadFilesGetOneErrorNamingTheFileAndLineOrElement) {
   EXPECT_EQ(import_error(head + "0,Endpoint,None,0,0,1,inf,inf,inf,1\n1,Endpoint,None,0,1,inf,inf,1,inf\n", "rhcr-grid", "g.grid"),
             "g.grid: line 5: expected 10 comma-separated fields, got 9");
   EXPECT_EQ(import_error(head + "0,Endpoint,None,0,0,1.5,inf,inf,inf,1\n1,Endpoint,None,0,1,inf,inf,1,inf,1\n", "rhcr-grid", "g.grid"),
-            "g.grid: line 4: first (NORTH) weight \"1.5\" must be \"inf\" or a whole number of metres >= 1");
+            "g.grid: line 4: first (NORTH) weight \"1.5\" must be \"inf\" or a whole number of metres from 1 to 10000");
   EXPECT_EQ(import_error(head + "0,Endpoint,None,0,0,1,inf,inf,inf,1\n1,Endpoint,None,0,1,1,inf,1,inf,1\n", "rhcr-grid", "g.grid"),
             "g.grid: line 5: the first (NORTH) weight leads off the grid");
   EXPECT_EQ(import_error(head + "0,Endpoint,None,0,0,1,inf,inf,inf,1\n1,Shelf,None,0,1,inf,inf,1,inf,1\n", "rhcr-grid", "g.grid"),
             "g.grid: line 5: unknown cell type \"Shelf\" (Obstacle, Travel, Endpoint, Home, Induct or Eject)");
   EXPECT_EQ(import_error(head + "0,Endpoint,None,0,0,1,inf,inf,inf,1\n", "rhcr-grid", "g.grid"),
-            "g.grid: 1 cell lines for a 1x2 grid, expected 2 (file cut short?)");
+            "g.grid: the file has 1 cell lines after the header, the 1x2 grid needs 2 (file cut short?)");
   // openTCS
   EXPECT_EQ(import_error("<model name=\"m\">\n  <point name=\"A\" positionX=\"0\" positionY=\"0\">\n</model>\n", "opentcs", "t.xml"),
             "t.xml: line 2: malformed XML: XML_ERROR_MISMATCHED_ELEMENT");
@@ -171,4 +171,73 @@ TEST(IoPlant, BadFilesGetOneErrorNamingTheFileAndLineOrElement) {
   EXPECT_EQ(import_error("<plant/>\n", "opentcs", "t.xml"),
             "t.xml: not an openTCS plant model: the root element must be <model>");
   EXPECT_EQ(import_error("", "pdf", "x.pdf"), "--from: unknown plant format \"pdf\" (movingai, rhcr-grid, rhcr-map, opentcs)");
+}
+
+TEST(IoPlant, RefusesSizesAndLengthsBeyondTheLimitsBeforeAllocating) {
+  const std::string big = fmt::format("{}", kMaxGridSide + 1);
+  EXPECT_EQ(import_error("type octile\nheight 60000\nwidth 60000\nmap\n..\n", "movingai", "a.map"),
+            "a.map: line 2: height must be a whole number from 1 to 10000, got \"60000\"");
+  // Each side within its limit, the product not: refused at the header, whatever follows.
+  EXPECT_EQ(import_error("type octile\nheight 10000\nwidth 10000\nmap\n..\n", "movingai", "a.map"),
+            fmt::format("a.map: line 2: a 10000x10000 grid has 100000000 cells, more than the limit of {}", kMaxGridCells));
+  EXPECT_EQ(import_error("type octile\nheight 4294967299\nwidth 2\nmap\n..\n", "movingai", "a.map"),
+            "a.map: line 2: height must be a whole number from 1 to 10000, got \"4294967299\"");
+  EXPECT_EQ(import_error("type octile\nheight 3\nwidth 2\nmap\n..\n", "movingai", "a.map"),
+            "a.map: the file has 1 map row lines after the header, the 3x2 grid needs 3 (file cut short?)");
+  EXPECT_EQ(import_error("2,4294967298\n1\n1\n1\n", "rhcr-map", "k.map"),
+            "k.map: line 1: cols must be a whole number from 1 to 10000, got \"4294967298\"");
+  EXPECT_EQ(import_error("Grid size (x, y)\n5000,5000\nh\n", "rhcr-grid", "g.grid"),
+            fmt::format("g.grid: line 2: a 5000x5000 grid has 25000000 cells, more than the limit of {}", kMaxGridCells));
+  const std::string head = "Grid size (x, y)\n1,2\nid,type,station,x,y,n,w,s,e,wait\n";
+  for (const char* weight : {"1e8", "4294967299", "infinity", "nan", "0", "-1"})
+    EXPECT_EQ(import_error(head + fmt::format("0,Endpoint,None,0,0,{},inf,inf,inf,1\n", weight) +
+                               "1,Endpoint,None,0,1,inf,inf,1,inf,1\n",
+                           "rhcr-grid", "g.grid"),
+              fmt::format("g.grid: line 4: first (NORTH) weight \"{}\" must be \"inf\" or a whole number of metres "
+                          "from 1 to 10000",
+                          weight));
+  // A weight at the limit is a road of that many metres.
+  const ImportedPlant longest = import_plant(head + "0,Endpoint,None,0,0,10000,inf,inf,inf,1\n"
+                                                    "1,Endpoint,None,0,1,inf,inf,10000,inf,1\n",
+                                             "rhcr-grid", "g.grid");
+  EXPECT_EQ(Plant::from_json(longest.plant, "g").num_nodes(), 2 + 9999);
+  const std::string points = "<model>\n<point name=\"A\" positionX=\"0\" positionY=\"0\"/>\n"
+                             "<point name=\"B\" positionX=\"3000\" positionY=\"0\"/>\n";
+  const std::string links = "<location name=\"L\"><link point=\"A\"/><link point=\"B\"/></location>\n</model>\n";
+  for (const char* length : {"999999999000", "4294967299000"})
+    EXPECT_EQ(import_error(points + fmt::format("<path name=\"P\" sourcePoint=\"A\" destinationPoint=\"B\" length=\"{}\"/>\n",
+                                                length) +
+                               links,
+                           "opentcs", "t.xml"),
+              fmt::format("t.xml: line 4: <path name=\"P\">: the length of {} mm is longer than the limit of 10000 m for "
+                          "one path",
+                          length));
+  EXPECT_EQ(import_error("<model>\n<point name=\"A\" positionX=\"1e300\" positionY=\"0\"/>\n</model>\n", "opentcs", "t.xml"),
+            "t.xml: line 2: <point name=\"A\">: position (1e+300, 0) mm is beyond the limit of +-1000000000 mm");
+  // Roads within the per-road limit whose 1 m arcs add up to more nodes than a plant may have.
+  std::string many = "<model>\n";
+  for (int k = 0; k <= 500; ++k) many += fmt::format("<point name=\"P{}\" positionX=\"0\" positionY=\"{}\"/>\n", k, k);
+  for (int k = 0; k < 500; ++k)
+    many += fmt::format("<path name=\"E{}\" sourcePoint=\"P{}\" destinationPoint=\"P{}\" length=\"10000000\"/>\n", k, k, k + 1);
+  many += "<location name=\"L\"><link point=\"P0\"/><link point=\"P1\"/></location>\n</model>\n";
+  EXPECT_EQ(import_error(many, "opentcs", "many.xml"),
+            fmt::format("many.xml: splitting the roads into 1 m arcs gives 5000001 nodes, more than the limit of {}",
+                        kMaxImportedNodes));
+}
+
+TEST(IoPlant, AFileInAnotherFormatGetsTheFromToUse) {
+  const std::string kiva = "2,3\n2\n1\n100\n.e.\n.e.\n";
+  EXPECT_EQ(import_error(kiva, "rhcr-grid", "kiva.map"),
+            "kiva.map: this is not an RHCR .grid: it starts like an RHCR KIVA .map; use --from rhcr-map");
+  EXPECT_EQ(import_error(kiva, "movingai", "kiva.map"),
+            "kiva.map: this is not a MovingAI map: it starts like an RHCR KIVA .map; use --from rhcr-map");
+  EXPECT_EQ(import_error("type octile\nheight 1\nwidth 2\nmap\nEE\n", "opentcs", "m.map"),
+            "m.map: this is not an openTCS XML model: it starts like a MovingAI map; use --from movingai");
+  EXPECT_EQ(import_error("\n<?xml version=\"1.0\"?>\n<model/>\n", "rhcr-map", "m.xml"),
+            "m.xml: this is not an RHCR KIVA .map: it starts like an openTCS XML model; use --from opentcs");
+  EXPECT_EQ(import_error("Grid size (x, y)\n1,2\n", "rhcr-map", "g.grid"),
+            "g.grid: this is not an RHCR KIVA .map: it starts like an RHCR .grid; use --from rhcr-grid");
+  EXPECT_EQ(sniff_plant_format("garbage\n"), "");
+  EXPECT_EQ(guess_plant_format("x.map", "type octile\n"), "movingai");
+  EXPECT_EQ(guess_plant_format("x.map", "2,3\n"), "rhcr-map");
 }
