@@ -1,13 +1,16 @@
 #include "routing/problem.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <map>
+#include <unordered_map>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "util/errors.hpp"
 #include "util/files.hpp"
+#include "util/json_number.hpp"
 
 namespace agvroute {
 
@@ -62,47 +65,88 @@ nlohmann::json RoutingProblem::to_json() const {
 
 RoutingProblem RoutingProblem::from_json(const nlohmann::json& doc, const std::string& source) {
   if (!doc.is_object()) fail_input(source, "an instance must be a JSON object");
-  if (doc.value("format", std::string()) != "agvroute-problem/1")
+  if (json_string_field(doc, "format", "", source) != "agvroute-problem/1")
     fail_input(source, "\"format\" must be \"agvroute-problem/1\"");
   RoutingProblem problem;
   const auto horizon = doc.find("horizon");
-  if (horizon == doc.end() || !horizon->is_number_integer() || horizon->get<int>() < 1)
-    fail_input(source, "\"horizon\" must be a whole number >= 1");
-  problem.horizon = horizon->get<int>();
+  if (horizon == doc.end()) fail_input(source, "missing \"horizon\"");
+  problem.horizon = json_int(*horizon, 1, kMaxHorizon, source, "\"horizon\"");
   const auto agvs = doc.find("agvs");
   if (agvs == doc.end() || !agvs->is_array()) fail_input(source, "\"agvs\" must be an array");
+  if (agvs->size() > static_cast<std::size_t>(kMaxAgvs))
+    fail_input(source, fmt::format("\"agvs\": {} AGVs, more than the limit of {}", agvs->size(), kMaxAgvs));
+  std::map<int, std::size_t> agv_index;
+  std::size_t variables = 0;
+  std::unordered_map<std::int64_t, std::int64_t> claimants;  // key -> variables claiming it
+  std::int64_t pairs = 0;                                    // pairs of variables sharing a key
   for (std::size_t i = 0; i < agvs->size(); ++i) {
     const std::string where = fmt::format("{}: agvs[{}]", source, i);
     const auto& agv = (*agvs)[i];
-    if (!agv.is_object() || !agv.contains("routes") || !agv["routes"].is_array() || agv["routes"].empty())
+    if (!agv.is_object()) fail_input(where, "an AGV must be an object");
+    const auto routes = agv.find("routes");
+    if (routes == agv.end() || !routes->is_array() || routes->empty())
       fail_input(where, "needs a non-empty \"routes\" array");
-    problem.agv_ids.push_back(agv.value("id", static_cast<int>(i)));
+    if (routes->size() > static_cast<std::size_t>(kMaxRoutesPerAgv))
+      fail_input(where, fmt::format("\"routes\": {} routes, more than the limit of {}", routes->size(), kMaxRoutesPerAgv));
+    variables += routes->size();
+    if (variables > static_cast<std::size_t>(kMaxVariables))
+      fail_input(where, fmt::format("the instance has more than the limit of {} routes in all", kMaxVariables));
+    const int id = agv.contains("id") ? json_int(agv["id"], 0, kMaxAgvId, where, "\"id\"") : static_cast<int>(i);
+    if (auto [it, fresh] = agv_index.emplace(id, i); !fresh)
+      fail_input(where, fmt::format("duplicate AGV id {} (also agvs[{}])", id, it->second));
+    problem.agv_ids.push_back(id);
     std::vector<CandidateRoute> group;
-    for (std::size_t j = 0; j < agv["routes"].size(); ++j) {
+    for (std::size_t j = 0; j < routes->size(); ++j) {
       const std::string route_where = fmt::format("{}.routes[{}]", where, j);
-      const auto& r = agv["routes"][j];
+      const auto& r = (*routes)[j];
+      if (!r.is_object()) fail_input(route_where, "a route must be an object");
       CandidateRoute route;
-      try {
-        route.nodes = r.value("nodes", std::vector<int>{});
-        if (!r.contains("cost") || !r["cost"].is_number()) fail_input(route_where, "needs a numeric \"cost\"");
-        route.cost = r["cost"].get<double>();
-        for (const auto& claim : r.value("claims", nlohmann::json::array())) {
-          if (!claim.is_array() || claim.size() != 2) fail_input(route_where, "a claim must be [resource, step]");
-          const auto resource = claim[0].get<std::int64_t>();
-          const int step = claim[1].get<int>();
-          if (resource < 0 || step < 1 || step > problem.horizon)
-            fail_input(route_where, fmt::format("claim [{}, {}] is outside resources >= 0 and steps 1..{}",
-                                                resource, step, problem.horizon));
+      if (const auto nodes = r.find("nodes"); nodes != r.end()) {
+        if (!nodes->is_array()) fail_input(route_where, "\"nodes\" must be an array of node ids");
+        for (std::size_t k = 0; k < nodes->size(); ++k)
+          route.nodes.push_back(json_int((*nodes)[k], 0, std::numeric_limits<int>::max(), route_where,
+                                         fmt::format("nodes[{}]", k)));
+      }
+      if (!r.contains("cost")) fail_input(route_where, "needs a numeric \"cost\"");
+      route.cost = json_number(r["cost"], -kMaxCost, kMaxCost, route_where, "\"cost\"");
+      if (const auto claims = r.find("claims"); claims != r.end()) {
+        if (!claims->is_array()) fail_input(route_where, "\"claims\" must be an array of [resource, step]");
+        for (std::size_t k = 0; k < claims->size(); ++k) {
+          const auto& claim = (*claims)[k];
+          const std::string item = fmt::format("claims[{}]", k);
+          if (!claim.is_array() || claim.size() != 2) fail_input(route_where, item + ": a claim must be [resource, step]");
+          const std::int64_t resource = json_integer(claim[0], 0, kMaxResource, route_where, item + " resource");
+          const int step = json_int(claim[1], 1, problem.horizon, route_where, item + " step");
           route.claims.push_back(resource * problem.horizon + step - 1);
         }
-      } catch (const nlohmann::json::exception&) {
-        fail_input(route_where, "malformed route");
       }
+      // Pairs of variables sharing a claim are what the problem's size grows with; bound
+      // them before finalize() lists them.
+      std::sort(route.claims.begin(), route.claims.end());
+      route.claims.erase(std::unique(route.claims.begin(), route.claims.end()), route.claims.end());
+      for (std::int64_t key : route.claims) pairs += claimants[key]++;
+      if (pairs > kMaxSharedClaimPairs)
+        fail_input(route_where, fmt::format("more than the limit of {} pairs of routes sharing a claim", kMaxSharedClaimPairs));
       group.push_back(std::move(route));
     }
     problem.routes.push_back(std::move(group));
   }
   problem.finalize();
+  // The first route of every AGV stays put, and together they must be a feasible plan (the
+  // fallback every solver relies on).
+  for (const std::vector<int>& row : problem.claim_rows) {
+    int first = -1;
+    for (int var : row) {
+      const int agv = problem.agv_of[var];
+      if (var != problem.group_begin[agv]) continue;
+      if (first >= 0)
+        fail_input(fmt::format("{}: agvs[{}].routes[0]", source, agv),
+                   fmt::format("shares a claim with agvs[{}].routes[0]; the first routes (stay put) of all AGVs must "
+                               "be free of conflicts",
+                               first));
+      first = agv;
+    }
+  }
   return problem;
 }
 

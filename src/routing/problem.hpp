@@ -54,6 +54,17 @@ struct RoutingProblem {
   //    "agvs": [{"id": 0, "routes": [{"nodes": [4], "cost": 7, "claims": [[4,1],[4,2],[4,3]]},
   //                                  {"nodes": [4,5], "cost": 6, "claims": [...]}]}, ...]}
   // A claim is [resource, step] with step in 1..horizon; resources are opaque integers.
+  // from_json refuses (InputError naming the file and item) anything outside the limits
+  // below, a duplicate AGV id, and first routes of two AGVs that share a claim (the all-stay
+  // plan must be feasible).
+  static constexpr int kMaxHorizon = 10000;
+  static constexpr int kMaxAgvs = 100000;
+  static constexpr int kMaxAgvId = 2147483647;
+  static constexpr int kMaxRoutesPerAgv = 10000;
+  static constexpr int kMaxVariables = 1000000;       // routes of all AGVs
+  static constexpr std::int64_t kMaxResource = 2147483647;
+  static constexpr double kMaxCost = 1e12;            // |cost|
+  static constexpr std::int64_t kMaxSharedClaimPairs = 50000000;
   nlohmann::json to_json() const;
   static RoutingProblem from_json(const nlohmann::json& doc, const std::string& source);
   static RoutingProblem load(const std::string& path);

@@ -32,6 +32,9 @@ nlohmann::json read_json_file(const std::filesystem::path& path) {
     }
     fail_input(path.string(), "malformed JSON at line " + std::to_string(line) + ", column " +
                                   std::to_string(column));
+  } catch (const nlohmann::json::out_of_range& e) {  // a number beyond a double, such as 1e400
+    const std::string what = e.what();
+    fail_input(path.string(), "a number beyond the range of a double: " + what.substr(what.find(']') + 2));
   }
 }
 

@@ -114,12 +114,90 @@ TEST(Instance, BadFilesNameTheItem) {
     return std::string();
   };
   EXPECT_EQ(error(R"({"format": "agvroute-problem/1", "horizon": 0, "agvs": []})"),
-            "x.json: \"horizon\" must be a whole number >= 1");
+            "x.json: \"horizon\" must be a whole number from 1 to 10000, got 0");
   EXPECT_EQ(error(R"({"format": "agvroute-problem/1", "horizon": 2, "agvs": [{"routes": []}]})"),
             "x.json: agvs[0]: needs a non-empty \"routes\" array");
   EXPECT_EQ(error(R"({"format": "agvroute-problem/1", "horizon": 2, "agvs": [{"routes": [{"cost": 1, "claims": [[0, 3]]}]}]})"),
-            "x.json: agvs[0].routes[0]: claim [0, 3] is outside resources >= 0 and steps 1..2");
+            "x.json: agvs[0].routes[0]: claims[0] step must be a whole number from 1 to 2, got 3");
   EXPECT_EQ(error(R"({"horizon": 2})"), "x.json: \"format\" must be \"agvroute-problem/1\"");
+}
+
+TEST(Instance, NumbersAreCheckedForTypeAndRangeBeforeUse) {
+  auto error = [](const std::string& text) {
+    try {
+      RoutingProblem::from_json(nlohmann::json::parse(text), "x.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  auto doc = [](const std::string& horizon, const std::string& agvs) {
+    return R"({"format": "agvroute-problem/1", "horizon": )" + horizon + R"(, "agvs": [)" + agvs + "]}";
+  };
+  const std::string stay0 = R"({"id": 0, "routes": [{"nodes": [4], "cost": 1, "claims": [[4, 1]]}]})";
+  const std::string stay1 = R"({"id": 1, "routes": [{"nodes": [5], "cost": 1, "claims": [[5, 1]]}]})";
+  EXPECT_EQ(error(doc("2", stay0 + "," + stay1)), "");
+  // 2^32 + 3 would wrap to 3 through get<int>().
+  EXPECT_EQ(error(doc("4294967299", stay0)), "x.json: \"horizon\" must be a whole number from 1 to 10000, got 4294967299");
+  EXPECT_EQ(error(doc("\"3\"", stay0)), "x.json: \"horizon\" must be a whole number from 1 to 10000, got \"3\"");
+  EXPECT_EQ(error(doc("2.5", stay0)), "x.json: \"horizon\" must be a whole number from 1 to 10000, got 2.5");
+  EXPECT_EQ(error(doc("2.0", stay0 + "," + stay1)), "");
+  EXPECT_EQ(error(R"({"format": 1, "horizon": 2, "agvs": []})"), "x.json: \"format\" must be a string, got 1");
+  EXPECT_EQ(error(doc("2", R"({"id": "zero", "routes": [{"cost": 1}]})")),
+            "x.json: agvs[0]: \"id\" must be a whole number from 0 to 2147483647, got \"zero\"");
+  EXPECT_EQ(error(doc("2", R"({"id": 8589934592, "routes": [{"cost": 1}]})")),
+            "x.json: agvs[0]: \"id\" must be a whole number from 0 to 2147483647, got 8589934592");
+  EXPECT_EQ(error(doc("2", stay0 + "," + R"({"id": 0, "routes": [{"cost": 1}]})")),
+            "x.json: agvs[1]: duplicate AGV id 0 (also agvs[0])");
+  EXPECT_EQ(error(doc("2", R"({"routes": [{"cost": 1}]}, {"id": 0, "routes": [{"cost": 1}]})")),
+            "x.json: agvs[1]: duplicate AGV id 0 (also agvs[0])");
+  EXPECT_EQ(error(doc("2", R"({"routes": [{"nodes": [4, 4294967301], "cost": 1}]})")),
+            "x.json: agvs[0].routes[0]: nodes[1] must be a whole number from 0 to 2147483647, got 4294967301");
+  EXPECT_EQ(error(doc("2", R"({"routes": [{"cost": "1"}]})")),
+            "x.json: agvs[0].routes[0]: \"cost\" must be a number from -1000000000000 to 1000000000000, got \"1\"");
+  EXPECT_EQ(error(doc("2", R"({"routes": [{"cost": 1, "claims": [[4611686018427387904, 1]]}]})")),
+            "x.json: agvs[0].routes[0]: claims[0] resource must be a whole number from 0 to 2147483647, got "
+            "4611686018427387904");
+  EXPECT_EQ(error(doc("2", R"({"routes": [{"cost": 1, "claims": [[1, 4294967297]]}]})")),
+            "x.json: agvs[0].routes[0]: claims[0] step must be a whole number from 1 to 2, got 4294967297");
+  EXPECT_EQ(error(doc("2", R"({"routes": [{"cost": 1, "claims": {"1": 1}}]})")),
+            "x.json: agvs[0].routes[0]: \"claims\" must be an array of [resource, step]");
+  EXPECT_EQ(error(doc("2", R"({"routes": [3]})")), "x.json: agvs[0].routes[0]: a route must be an object");
+}
+
+TEST(Instance, TheStayPutRoutesMustBeAFeasiblePlan) {
+  const std::string text = R"({"format": "agvroute-problem/1", "horizon": 2, "agvs": [
+      {"id": 3, "routes": [{"nodes": [4], "cost": 1, "claims": [[4, 1], [4, 2]]}]},
+      {"id": 5, "routes": [{"nodes": [5], "cost": 1, "claims": [[5, 1]]}, {"nodes": [5, 4], "cost": 0, "claims": [[4, 2]]}]},
+      {"id": 7, "routes": [{"nodes": [4], "cost": 1, "claims": [[4, 2]]}]}]})";
+  try {
+    RoutingProblem::from_json(nlohmann::json::parse(text), "x.json");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "x.json: agvs[2].routes[0]: shares a claim with agvs[0].routes[0]; the first routes (stay put) of all "
+                 "AGVs must be free of conflicts");
+  }
+}
+
+TEST(Instance, PairsOfRoutesSharingAClaimAreBounded) {
+  // 10,001 routes claiming one (resource, step): 50,005,000 pairs, over the limit.
+  nlohmann::json routes = nlohmann::json::array();
+  routes.push_back({{"cost", 0}, {"claims", {{0, 1}}}});
+  for (int k = 0; k < 9999; ++k) routes.push_back({{"cost", 1}, {"claims", {{7, 1}}}});
+  nlohmann::json doc = {{"format", "agvroute-problem/1"}, {"horizon", 1},
+                        {"agvs", {{{"id", 0}, {"routes", routes}}, {{"id", 1}, {"routes", {{{"cost", 0}, {"claims", {{7, 1}}}}}}}}}};
+  doc["agvs"][1]["routes"][0]["claims"] = {{1, 1}};
+  doc["agvs"][1]["routes"].push_back({{"cost", 1}, {"claims", {{7, 1}}}});
+  doc["agvs"][1]["routes"].push_back({{"cost", 1}, {"claims", {{7, 1}}}});
+  try {
+    RoutingProblem::from_json(doc, "x.json");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than the limit of 50000000 pairs of routes sharing a claim"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // The contract of the default penalties: over every assignment of the QUBO's variables, the
