@@ -1,6 +1,7 @@
 #include "samplers/sample_set.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 
@@ -8,6 +9,7 @@
 
 #include "util/errors.hpp"
 #include "util/files.hpp"
+#include "util/json_number.hpp"
 
 namespace agvroute {
 
@@ -98,7 +100,7 @@ namespace {
 std::vector<double> read_array(const json& doc, const std::string& where, const std::string& item, std::size_t expected) {
   if (!doc.is_object() || !doc.contains("data"))
     fail_input(where, item + ": expected a serialized array {\"type\": \"array\", \"data\": [...], ...}");
-  if (doc.value("use_bytes", false))
+  if (json_bool_field(doc, "use_bytes", false, where + ": " + item))
     fail_input(where, item + ": use_bytes = true (binary arrays) cannot be read from JSON; serialize with use_bytes=False");
   std::vector<double> flat;
   auto collect = [&](auto&& self, const json& node) -> void {
@@ -116,25 +118,27 @@ std::vector<double> read_array(const json& doc, const std::string& where, const 
   return flat;
 }
 
-int read_count(const json& doc, const std::string& key, const std::string& where) {
-  if (!doc.contains(key) || !doc[key].is_number_integer() || doc[key].get<long long>() < 0)
-    fail_input(where, key + ": expected a non-negative integer");
-  return doc[key].get<int>();
+int read_count(const json& doc, const std::string& key, int limit, const std::string& where) {
+  if (!doc.contains(key)) fail_input(where, key + ": missing");
+  return json_int(doc[key], 0, limit, where, key);
 }
 
 }  // namespace
 
 SampleSet sample_set_from_serializable(const json& doc, const std::string& source) {
   if (!doc.is_object()) fail_input(source, "expected a SampleSet object (dimod to_serializable())");
-  if (doc.value("type", "") != "SampleSet") fail_input(source, "type: expected \"SampleSet\"");
+  if (json_string_field(doc, "type", "", source) != "SampleSet") fail_input(source, "type: expected \"SampleSet\"");
   const std::string version = doc.contains("version") && doc["version"].is_object()
-                                  ? doc["version"].value("sampleset_schema", "")
+                                  ? json_string_field(doc["version"], "sampleset_schema", "", source + ": version")
                                   : "";
   if (version.empty() || version < "3.0.0")
     fail_input(source, "version.sampleset_schema: expected 3.x (dimod >= 0.9), got \"" + version + "\"");
-  const int n = read_count(doc, "num_variables", source);
-  const int rows = read_count(doc, "num_rows", source);
-  const std::string vartype = doc.value("variable_type", "");
+  const int n = read_count(doc, "num_variables", kMaxSampleVariables, source);
+  const int rows = read_count(doc, "num_rows", kMaxSampleRows, source);
+  if (static_cast<std::int64_t>(rows) * n > kMaxSampleValues)
+    fail_input(source, fmt::format("num_rows x num_variables = {} x {} is more than the limit of {} sample values", rows,
+                                   n, kMaxSampleValues));
+  const std::string vartype = json_string_field(doc, "variable_type", "", source);
   if (vartype != "BINARY" && vartype != "SPIN")
     fail_input(source, "variable_type: expected \"BINARY\" or \"SPIN\", got \"" + vartype + "\"");
   if (!doc.contains("sample_data")) fail_input(source, "sample_data: missing");
@@ -159,11 +163,14 @@ SampleSet sample_set_from_serializable(const json& doc, const std::string& sourc
 
   SampleSet set;
   set.num_variables = n;
-  set.samples.assign(static_cast<std::size_t>(rows) * n, 0);
-  const bool packed = doc.value("sample_packed", true);
+  const bool packed = json_bool_field(doc, "sample_packed", true, source);
   if (packed) {
     const std::size_t words = (static_cast<std::size_t>(n) + 31) / 32;
     const std::vector<double> data = read_array(doc["sample_data"], source, "sample_data", rows * words);
+    for (std::size_t k = 0; k < data.size(); ++k)
+      if (!(data[k] >= 0 && data[k] <= 4294967295.0 && std::floor(data[k]) == data[k]))
+        fail_input(source, fmt::format("sample_data word {}: {} is not a packed uint32 word", k, data[k]));
+    set.samples.assign(static_cast<std::size_t>(rows) * n, 0);
     for (int r = 0; r < rows; ++r)
       for (int c = 0; c < n; ++c) {
         const auto word = static_cast<std::uint32_t>(data[r * words + c / 32]);
@@ -172,6 +179,7 @@ SampleSet sample_set_from_serializable(const json& doc, const std::string& sourc
   } else {
     const std::vector<double> data =
         read_array(doc["sample_data"], source, "sample_data", static_cast<std::size_t>(rows) * n);
+    set.samples.assign(static_cast<std::size_t>(rows) * n, 0);
     for (int r = 0; r < rows; ++r)
       for (int c = 0; c < n; ++c) {
         const double value = data[static_cast<std::size_t>(r) * n + c];
@@ -186,10 +194,16 @@ SampleSet sample_set_from_serializable(const json& doc, const std::string& sourc
   const json& vectors = doc["vectors"];
   if (!vectors.contains("energy")) fail_input(source, "vectors.energy: missing");
   set.energies = read_array(vectors["energy"], source, "vectors.energy", rows);
+  for (std::size_t r = 0; r < set.energies.size(); ++r)
+    if (!std::isfinite(set.energies[r]))
+      fail_input(source, fmt::format("vectors.energy row {}: not a finite number", r));
   if (vectors.contains("num_occurrences")) {
+    std::int64_t reads = 0;
     for (double c : read_array(vectors["num_occurrences"], source, "vectors.num_occurrences", rows)) {
-      if (c < 0 || c != static_cast<double>(static_cast<std::int64_t>(c)))
-        fail_input(source, "vectors.num_occurrences: expected non-negative integers");
+      if (!(c >= 0 && c <= 9007199254740992.0 && std::floor(c) == c))  // 2^53: every such double is whole
+        fail_input(source, "vectors.num_occurrences: expected whole numbers from 0 to 2^53");
+      reads += static_cast<std::int64_t>(c);
+      if (reads > (std::int64_t{1} << 53)) fail_input(source, "vectors.num_occurrences: more than 2^53 reads in all");
       set.num_occurrences.push_back(static_cast<std::int64_t>(c));
     }
   } else {

@@ -33,6 +33,11 @@
 
 namespace agvroute {
 
+// Limits load_sample_set checks before allocating (InputError naming the file and item).
+inline constexpr int kMaxSampleVariables = 10'000'000;
+inline constexpr int kMaxSampleRows = 10'000'000;
+inline constexpr std::int64_t kMaxSampleValues = 200'000'000;  // num_rows x num_variables
+
 struct SampleTiming {
   double total_wall_us = 0;          // sampling only (after the model is built), all threads
   double wall_time_per_read_us = 0;  // total_wall_us / num_reads: what one read costs here

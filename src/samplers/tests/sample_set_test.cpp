@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "samplers/metrics.hpp"
 #include "samplers/sample_set.hpp"
@@ -95,6 +96,39 @@ TEST(SamplersSampleSet, BadFilesNameTheItem) {
   wrong["sample_data"]["use_bytes"] = true;
   EXPECT_NE(read_error(wrong).find("use_bytes"), std::string::npos);
   EXPECT_NE(read_error(json::array()).find("s.json: expected a SampleSet"), std::string::npos);
+}
+
+TEST(SamplersSampleSet, SizesTypesAndRangesAreCheckedBeforeAllocating) {
+  const json doc = to_serializable(small_set());
+  auto with = [&](const std::function<void(json&)>& change) {
+    json d = doc;
+    change(d);
+    return read_error(d);
+  };
+  // A claim of 1e9 rows is refused from the counts alone, before any row is allocated.
+  EXPECT_EQ(with([](json& d) { d["num_rows"] = 1000000000; }),
+            "s.json: num_rows must be a whole number from 0 to 10000000, got 1000000000");
+  EXPECT_EQ(with([](json& d) { d["num_rows"] = 1e9; }), "s.json: num_rows must be a whole number from 0 to 10000000, got 1000000000.0");
+  EXPECT_EQ(with([](json& d) { d["num_rows"] = 4294967300ULL; }),
+            "s.json: num_rows must be a whole number from 0 to 10000000, got 4294967300");
+  EXPECT_EQ(with([](json& d) { d["num_rows"] = "4"; }), "s.json: num_rows must be a whole number from 0 to 10000000, got \"4\"");
+  EXPECT_EQ(with([](json& d) { d["num_rows"] = 1000000; d["num_variables"] = 1000000; }),
+            "s.json: num_rows x num_variables = 1000000 x 1000000 is more than the limit of 200000000 sample values");
+  // Within the limits but more rows than the data holds: refused by the size check, not by bad_alloc.
+  EXPECT_EQ(with([](json& d) { d["num_rows"] = 9000000; }), "s.json: sample_data: expected 27000000 values, got 12");
+  EXPECT_EQ(with([](json& d) { d["type"] = 7; }), "s.json: \"type\" must be a string, got 7");
+  EXPECT_EQ(with([](json& d) { d["variable_type"] = 1; }), "s.json: \"variable_type\" must be a string, got 1");
+  EXPECT_EQ(with([](json& d) { d["version"]["sampleset_schema"] = 3.2; }),
+            "s.json: version: \"sampleset_schema\" must be a string, got 3.2");
+  EXPECT_EQ(with([](json& d) { d["sample_packed"] = "no"; }), "s.json: \"sample_packed\" must be true or false, got \"no\"");
+  EXPECT_EQ(with([](json& d) { d["vectors"]["energy"]["data"][0] = "3"; }), "s.json: vectors.energy: expected numbers, got \"3\"");
+  EXPECT_EQ(with([](json& d) { d["vectors"]["num_occurrences"]["data"][0] = 1e300; }),
+            "s.json: vectors.num_occurrences: expected whole numbers from 0 to 2^53");
+  EXPECT_EQ(with([](json& d) {
+              d["sample_packed"] = true;
+              d["sample_data"]["data"] = {-1, 2, 1, 4};
+            }),
+            "s.json: sample_data word 0: -1 is not a packed uint32 word");
 }
 
 TEST(SamplersMetrics, SuccessTtsResidualAndShares) {
