@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <numeric>
 
 #include <fmt/format.h>
@@ -14,6 +15,7 @@
 #include "solvers/greedy.hpp"
 #include "util/errors.hpp"
 #include "util/files.hpp"
+#include "util/json_number.hpp"
 #include "util/rng.hpp"
 
 namespace agvroute {
@@ -34,7 +36,10 @@ std::vector<Task> load_tasks(const std::filesystem::path& path, const Plant& pla
     if (!item.is_object() || !item.contains("pickup") || !item.contains("dropoff") ||
         !item["pickup"].is_number_integer() || !item["dropoff"].is_number_integer())
       fail_input(where, "needs whole-number \"pickup\" and \"dropoff\" node ids");
-    Task task{item.value("id", static_cast<int>(k)), item["pickup"].get<int>(), item["dropoff"].get<int>()};
+    constexpr int kMaxId = std::numeric_limits<int>::max();
+    Task task{item.contains("id") ? json_int(item["id"], 0, kMaxId, where, "\"id\"") : static_cast<int>(k),
+              json_int(item["pickup"], 0, kMaxId, where, "\"pickup\""),
+              json_int(item["dropoff"], 0, kMaxId, where, "\"dropoff\"")};
     for (int id : {task.pickup, task.dropoff}) {
       const int index = plant.index_of(id);
       if (index < 0) fail_input(where, fmt::format("unknown node id {}", id));
