@@ -6,6 +6,7 @@
 
 #include "io/qubo_formats.hpp"
 #include "routing/qubo.hpp"
+#include "samplers/schedule.hpp"
 #include "solvers/greedy.hpp"
 #include "util/errors.hpp"
 
@@ -39,9 +40,12 @@ json dwave_params(const RoutingProblem& problem, const DWaveParamsOptions& optio
     // Whole nanoseconds: the QPU takes times in microseconds, and 13.3 - 10 is not exact in binary.
     auto microseconds = [](double t) { return std::round(t * 1000) / 1000; };
     const double ramp = microseconds((total - options.pause_us) / 2);
-    params["anneal_schedule"] = json::array({json::array({0.0, 1.0}), json::array({ramp, 1 - r}),
-                                             json::array({microseconds(ramp + options.pause_us), 1 - r}),
-                                             json::array({total, 1.0})});
+    std::vector<SchedulePoint> points = {{0.0, 1.0}, {ramp, 1 - r}};
+    if (microseconds(ramp + options.pause_us) > ramp) points.push_back({microseconds(ramp + options.pause_us), 1 - r});
+    points.push_back({total, 1.0});  // no repeated time: the QPU refuses one
+    const AnnealSchedule schedule(std::move(points));
+    schedule.validate(ScheduleKind::reverse, "--anneal-us");
+    params["anneal_schedule"] = schedule.to_json();
     const auto x = to_variables(problem, greedy_plan(problem));
     json state = json::object();
     for (int v = 0; v < problem.num_vars(); ++v) state[labels[v]] = static_cast<int>(x[v]);

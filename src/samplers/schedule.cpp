@@ -21,13 +21,15 @@ AnnealSchedule AnnealSchedule::forward(double anneal_time_us) {
 AnnealSchedule AnnealSchedule::reverse(double reversal_distance, double pause_us, double ramp_us) {
   const double s_low = 1 - reversal_distance;
   std::vector<SchedulePoint> points = {{0, 1}, {ramp_us, s_low}};
-  if (pause_us > 0) points.push_back({ramp_us + pause_us, s_low});
+  if (ramp_us + pause_us > ramp_us) points.push_back({ramp_us + pause_us, s_low});  // no repeated time
   points.push_back({2 * ramp_us + pause_us, 1});
   return AnnealSchedule(std::move(points));
 }
 
 AnnealSchedule AnnealSchedule::from_json(const nlohmann::json& doc, const std::string& where) {
   if (!doc.is_array()) fail_input(where, "anneal_schedule: expected a list of [t_us, s] points");
+  if (doc.size() > kMaxSchedulePoints)
+    fail_input(where, fmt::format("anneal_schedule: {} points, more than the limit of {}", doc.size(), kMaxSchedulePoints));
   std::vector<SchedulePoint> points;
   for (std::size_t k = 0; k < doc.size(); ++k) {
     const auto& p = doc[k];
@@ -49,12 +51,16 @@ void AnnealSchedule::validate(ScheduleKind kind, const std::string& where) const
     fail_input(where, fmt::format("anneal_schedule point {} {}: {}", k, nlohmann::json({points_[k].t_us, points_[k].s}).dump(), what));
   };
   if (points_.size() < 2) fail_input(where, "anneal_schedule: needs at least two [t_us, s] points");
+  if (points_.size() > kMaxSchedulePoints)
+    fail_input(where, fmt::format("anneal_schedule: {} points, more than the limit of {}", points_.size(), kMaxSchedulePoints));
   for (std::size_t k = 0; k < points_.size(); ++k) {
     const auto& p = points_[k];
     if (!std::isfinite(p.t_us) || !std::isfinite(p.s)) fail(k, "not a finite number");
     if (p.s < 0 || p.s > 1) fail(k, "s must be in [0, 1]");
     if (k == 0 && p.t_us != 0) fail(k, "the schedule must start at t = 0");
-    if (k > 0 && p.t_us <= points_[k - 1].t_us) fail(k, "times must be strictly increasing");
+    if (k > 0 && p.t_us == points_[k - 1].t_us) fail(k, "repeats the time of the point before; times must be strictly increasing");
+    if (k > 0 && p.t_us < points_[k - 1].t_us) fail(k, "times must be strictly increasing");
+    if (p.t_us > kMaxScheduleUs) fail(k, fmt::format("t is beyond the limit of {} us (D-Wave's longest anneal)", kMaxScheduleUs));
   }
   if (points_.back().s != 1) fail(points_.size() - 1, "the schedule must end at s = 1");
   if (kind == ScheduleKind::forward && points_.front().s != 0)

@@ -24,6 +24,11 @@ enum class ScheduleKind {
   any,      // only the shape rules: t from 0 strictly increasing, s in [0, 1], ends at s = 1
 };
 
+// Limits validate() checks: a schedule of at most kMaxSchedulePoints points ending by
+// kMaxScheduleUs microseconds (the longest anneal a D-Wave Advantage QPU accepts).
+inline constexpr std::size_t kMaxSchedulePoints = 1000;
+inline constexpr double kMaxScheduleUs = 2000;
+
 struct SchedulePoint {
   double t_us = 0;
   double s = 0;
@@ -48,7 +53,7 @@ class AnnealSchedule {
 
   // Throws InputError("where: anneal_schedule point k: ...") unless: at least two points,
   // t_0 = 0, times strictly increasing, every s in [0, 1], the last s = 1, and for `forward`
-  // the first s = 0, for `reverse` the first s = 1.
+  // the first s = 0, for `reverse` the first s = 1; and the limits above.
   void validate(ScheduleKind kind, const std::string& where) const;
 
   const std::vector<SchedulePoint>& points() const { return points_; }

@@ -27,6 +27,15 @@ const std::vector<std::string>& names() {
   return list;
 }
 
+// --anneal-schedule, checked for a reverse anneal (from an initial state) or a forward one.
+AnnealSchedule schedule_option(const SolverOptions& options, bool reverse) {
+  const auto doc = nlohmann::json::parse(options.anneal_schedule, nullptr, false);
+  if (doc.is_discarded()) fail_input("--anneal-schedule", "not valid JSON: " + options.anneal_schedule);
+  AnnealSchedule schedule = AnnealSchedule::from_json(doc, "--anneal-schedule");
+  schedule.validate(reverse ? ScheduleKind::reverse : ScheduleKind::forward, "--anneal-schedule");
+  return schedule;
+}
+
 void fill_common(SamplerRequest& request, const SolverOptions& options, std::uint64_t seed,
                  const std::optional<std::vector<std::uint8_t>>& initial) {
   request.num_reads = options.reads;
@@ -37,12 +46,7 @@ void fill_common(SamplerRequest& request, const SolverOptions& options, std::uin
     request.initial_state = std::vector<int>(initial->begin(), initial->end());
     request.anneal_schedule = AnnealSchedule::reverse(options.reversal_distance, options.pause_us);
   }
-  if (!options.anneal_schedule.empty()) {
-    const auto doc = nlohmann::json::parse(options.anneal_schedule, nullptr, false);
-    if (doc.is_discarded()) fail_input("--anneal-schedule", "not valid JSON: " + options.anneal_schedule);
-    request.anneal_schedule = AnnealSchedule::from_json(doc, "--anneal-schedule");
-    request.anneal_schedule->validate(initial ? ScheduleKind::reverse : ScheduleKind::forward, "--anneal-schedule");
-  }
+  if (!options.anneal_schedule.empty()) request.anneal_schedule = schedule_option(options, initial.has_value());
 }
 
 class AnnealingSolver final : public Solver {
@@ -165,6 +169,8 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
 std::unique_ptr<Solver> make_annealer(const std::string& name, const SolverOptions& options,
                                       const AnnealerSubmission& submission) {
   if (!is_annealer(name)) fail_input("--solver", "\"" + name + "\" is not an annealing sampler");
+  // Checked now, not at the first sample: a problem split into components may never sample.
+  if (!options.anneal_schedule.empty()) schedule_option(options, is_reverse_annealer(name));
   return std::make_unique<AnnealingSolver>(name, options, submission);
 }
 
