@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<model version="7.0.0" name="m">
+<point name="A" positionX="0" positionY="0"/>
+<point name="B" positionX="900000000" positionY="0"/>
+<path name="P" sourcePoint="A" destinationPoint="B"/>
+<location name="L"><link point="A"/><link point="B"/></location>
+
+</model>
