@@ -55,7 +55,7 @@ nlohmann::json RoutingProblem::to_json() const {
     for (const CandidateRoute& route : routes[i]) {
       nlohmann::json claims = nlohmann::json::array();
       for (std::int64_t key : route.claims)
-        claims.push_back({key / horizon, key % horizon + 1});
+        claims.push_back({claim_resource(key, horizon), claim_step(key, horizon)});
       group.push_back({{"nodes", route.nodes}, {"cost", route.cost}, {"claims", claims}});
     }
     agvs.push_back({{"id", agv_ids[i]}, {"routes", group}});
@@ -117,7 +117,7 @@ RoutingProblem RoutingProblem::from_json(const nlohmann::json& doc, const std::s
           if (!claim.is_array() || claim.size() != 2) fail_input(route_where, item + ": a claim must be [resource, step]");
           const std::int64_t resource = json_integer(claim[0], 0, kMaxResource, route_where, item + " resource");
           const int step = json_int(claim[1], 1, problem.horizon, route_where, item + " step");
-          route.claims.push_back(resource * problem.horizon + step - 1);
+          route.claims.push_back(claim_key(resource, step, problem.horizon));
         }
       }
       // Pairs of variables sharing a claim are what the problem's size grows with; bound
@@ -224,8 +224,7 @@ std::string to_lp(const RoutingProblem& problem) {
   }
   int row_number = 0;
   for (const auto& row : problem.claim_rows) {
-    bool two_agvs = false;
-    for (int v : row) two_agvs |= problem.agv_of[v] != problem.agv_of[row.front()];
+    const bool two_agvs = problem.spans_agvs(row);
     if (!two_agvs) continue;  // implied by the AGV's one-route row
     out << " claim_" << row_number++ << ":";
     for (int v : row) out << " + " << name(v);

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "control/simulator.hpp"
+#include "control/tasks.hpp"
 #include "plant/plant.hpp"
 #include "testing/mutation_fuzz.hpp"
 #include "util/errors.hpp"
