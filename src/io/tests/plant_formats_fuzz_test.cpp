@@ -27,12 +27,13 @@ TEST(IoPlantFuzz, MutatedSamplesConvertOrAreRefused) {
   for (const auto& sample : samples) {
     const std::string text = read_text_file(io_test::source_path(sample.file));
     const std::string format = sample.format;
-    const auto report = fuzz::fuzz_loader({text}, 600, 0xf022 + text.size(), [&](const std::string& mutant) {
+    const auto report = fuzz::fuzz_loader({text}, 2000, 0xf022 + text.size(), [&](const std::string& mutant) {
       const ImportedPlant imported = import_plant(mutant, format, "mutant");
       Plant::from_json(imported.plant, "mutant");
     });
     SCOPED_TRACE(sample.file);
     expect_clean(report);
+    EXPECT_GT(report.accepted, 0);  // and some still convert, so the checks after parsing run too
   }
 }
 
