@@ -103,16 +103,18 @@ std::vector<double> read_array(const json& doc, const std::string& where, const 
   if (json_bool_field(doc, "use_bytes", false, where + ": " + item))
     fail_input(where, item + ": use_bytes = true (binary arrays) cannot be read from JSON; serialize with use_bytes=False");
   std::vector<double> flat;
-  auto collect = [&](auto&& self, const json& node) -> void {
+  // dimod's arrays nest at most two deep (rows of values); deeper is refused, not recursed into.
+  auto collect = [&](auto&& self, const json& node, int depth) -> void {
     if (node.is_array()) {
-      for (const auto& child : node) self(self, child);
+      if (depth == 2) fail_input(where, item + ": expected a list of numbers or of rows of numbers, nested deeper");
+      for (const auto& child : node) self(self, child, depth + 1);
     } else if (node.is_number()) {
       flat.push_back(node.get<double>());
     } else {
-      fail_input(where, item + ": expected numbers, got " + node.dump());
+      fail_input(where, item + ": expected numbers, got " + json_shown(node));
     }
   };
-  collect(collect, doc["data"]);
+  collect(collect, doc["data"], 0);
   if (flat.size() != expected)
     fail_input(where, fmt::format("{}: expected {} values, got {}", item, expected, flat.size()));
   return flat;
@@ -155,7 +157,7 @@ SampleSet sample_set_from_serializable(const json& doc, const std::string& sourc
       if (!labels[c].is_number_integer() || labels[c].get<long long>() < 0 || labels[c].get<long long>() >= n ||
           seen[labels[c].get<int>()])
         fail_input(source, fmt::format("variable_labels[{}]: expected the variable numbers 0..{} each once, got {}",
-                                       c, n - 1, labels[c].dump()));
+                                       c, n - 1, json_shown(labels[c])));
       column_var[c] = labels[c].get<int>();
       seen[column_var[c]] = true;
     }

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "util/errors.hpp"
+#include "util/json_number.hpp"
 
 namespace agvroute {
 
@@ -33,8 +34,12 @@ AnnealSchedule AnnealSchedule::from_json(const nlohmann::json& doc, const std::s
   std::vector<SchedulePoint> points;
   for (std::size_t k = 0; k < doc.size(); ++k) {
     const auto& p = doc[k];
-    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-      fail_input(where, fmt::format("anneal_schedule point {}: expected [t_us, s], got {}", k, p.dump()));
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+      // A short flat list is shown as written; anything nested only by its size.
+      const bool flat = p.is_array() && p.size() <= 4 &&
+                        std::all_of(p.begin(), p.end(), [](const nlohmann::json& v) { return v.is_primitive(); });
+      fail_input(where, fmt::format("anneal_schedule point {}: expected [t_us, s], got {}", k, flat ? p.dump() : json_shown(p)));
+    }
     points.push_back({p[0].get<double>(), p[1].get<double>()});
   }
   return AnnealSchedule(std::move(points));

@@ -8,13 +8,17 @@
 
 namespace agvroute {
 
-namespace {
-
-std::string shown(const nlohmann::json& value) {
+std::string json_shown(const nlohmann::json& value) {
+  if (value.is_array()) return value.empty() ? "[]" : fmt::format("an array of {}", value.size());
+  if (value.is_object()) return value.empty() ? "{}" : fmt::format("an object of {} keys", value.size());
   std::string text = value.dump();
   if (text.size() > 40) text = text.substr(0, 37) + "...";
   return text;
 }
+
+namespace {
+
+std::string shown(const nlohmann::json& value) { return json_shown(value); }
 
 }  // namespace
 

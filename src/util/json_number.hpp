@@ -16,6 +16,9 @@ int json_int(const nlohmann::json& value, int low, int high, const std::string& 
 // A finite number in [low, high].
 double json_number(const nlohmann::json& value, double low, double high, const std::string& where,
                    const std::string& item);
+// A value as an error message shows it: a scalar as JSON (cut at 40 characters), an array or
+// object only by its kind and size, so a deeply nested one cannot exhaust the stack.
+std::string json_shown(const nlohmann::json& value);
 // A string field of an object (absent: `fallback`); present but not a string is an error.
 std::string json_string_field(const nlohmann::json& object, const char* key, const std::string& fallback,
                               const std::string& where);

@@ -273,3 +273,14 @@ TEST(Qubo, EnergyMatchesTheFormulaTermByTerm) {
     EXPECT_NEAR(qubo.energy(x), expected, 1e-9);
   }
 }
+
+TEST(Instance, DeeplyNestedValuesAreRefusedWithoutRecursingIntoThem) {
+  const int depth = 200000;
+  const std::string nested = std::string(depth, '[') + std::string(depth, ']');
+  try {
+    RoutingProblem::from_json(nlohmann::json::parse(R"({"format": "agvroute-problem/1", "horizon": )" + nested + "}"), "x.json");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "x.json: \"horizon\" must be a whole number from 1 to 10000, got an array of 1");
+  }
+}

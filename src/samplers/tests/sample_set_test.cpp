@@ -160,3 +160,13 @@ TEST(SamplersMetrics, SuccessTtsResidualAndShares) {
   zero.energies[1] = 0;
   EXPECT_EQ(compute_metrics(zero, 0.0).residual_energy, 0.0);
 }
+
+TEST(SamplersSampleSet, DeeplyNestedDataIsRefusedWithoutRecursingIntoIt) {
+  json doc = to_serializable(small_set());
+  const int depth = 200000;
+  doc["sample_data"]["data"] = json::parse(std::string(depth, '[') + std::string(depth, ']'));
+  EXPECT_EQ(read_error(doc), "s.json: sample_data: expected a list of numbers or of rows of numbers, nested deeper");
+  doc = to_serializable(small_set());
+  doc["variable_labels"][0] = json::parse(std::string(depth, '[') + std::string(depth, ']'));
+  EXPECT_EQ(read_error(doc), "s.json: variable_labels[0]: expected the variable numbers 0..2 each once, got an array of 1");
+}

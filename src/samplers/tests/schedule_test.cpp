@@ -94,3 +94,10 @@ TEST(SamplersScheduleFuzz, MutatedSchedulesAreAcceptedOrRefused) {
     EXPECT_GT(report.refused, 0);
   }
 }
+
+TEST(SamplersSchedule, DeeplyNestedPointsAreRefusedWithoutRecursingIntoThem) {
+  const int depth = 200000;
+  const json doc = json::parse("[[0,0]," + std::string(depth, '[') + std::string(depth, ']') + "]");
+  EXPECT_EQ(validation_error(doc, ScheduleKind::forward),
+            "--anneal-schedule: anneal_schedule point 1: expected [t_us, s], got an array of 1");
+}
