@@ -464,8 +464,12 @@ GridLayout grid_layout(const Plant& plant, const std::string& source) {
   // Keep the origin where it is when the plant lies at x, y >= 0, so that ids survive a round trip.
   g.min_x = std::min(0, min_x->first);
   g.min_y = std::min(0, min_y->second);
-  g.width = max_x->first - g.min_x + 1;
-  g.height = max_y->second - g.min_y + 1;
+  const long long width = max_x->first - g.min_x + 1, height = max_y->second - g.min_y + 1;
+  if (width > kMaxGridSide || height > kMaxGridSide || width * height > kMaxGridCells)
+    fail_input(source, fmt::format("the nodes span {}x{} cells; a grid map may have sides up to {} and {} cells", height,
+                                   width, kMaxGridSide, kMaxGridCells));
+  g.width = static_cast<int>(width);
+  g.height = static_cast<int>(height);
   g.node_at.assign(static_cast<std::size_t>(g.width) * g.height, -1);
   for (int v = 0; v < plant.num_nodes(); ++v) {
     int& slot = g.node_at[(cell[v].second - g.min_y) * g.width + (cell[v].first - g.min_x)];

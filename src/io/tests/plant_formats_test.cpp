@@ -225,6 +225,18 @@ TEST(IoPlant, RefusesSizesAndLengthsBeyondTheLimitsBeforeAllocating) {
                         kMaxImportedNodes));
 }
 
+TEST(IoPlant, ExportRefusesAGridBeyondTheLimitsBeforeAllocatingIt) {
+  const Plant far = Plant::from_json(nlohmann::json::parse(R"({"nodes": [
+      {"id": 0, "x": 0, "y": 0, "station": true}, {"id": 1, "x": 1, "y": 0, "station": true},
+      {"id": 2, "x": 90000, "y": 90000}, {"id": 3, "x": 90001, "y": 90000}],
+    "edges": [{"from": 0, "to": 1, "bidirectional": true}, {"from": 1, "to": 2, "bidirectional": true},
+              {"from": 2, "to": 3, "bidirectional": true}, {"from": 3, "to": 0, "bidirectional": true}]})"),
+                                     "far.json");
+  for (auto exporter : {export_movingai, export_rhcr_grid})
+    EXPECT_EQ(input_error_of([&] { exporter(far, "far.json"); }),
+              "far.json: the nodes span 90001x90002 cells; a grid map may have sides up to 10000 and 1048576 cells");
+}
+
 TEST(IoPlant, AFileInAnotherFormatGetsTheFromToUse) {
   const std::string kiva = "2,3\n2\n1\n100\n.e.\n.e.\n";
   EXPECT_EQ(import_error(kiva, "rhcr-grid", "kiva.map"),
