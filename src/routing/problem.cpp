@@ -1,6 +1,7 @@
 #include "routing/problem.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <limits>
 #include <map>
 #include <unordered_map>
@@ -56,7 +57,9 @@ nlohmann::json RoutingProblem::to_json() const {
       nlohmann::json claims = nlohmann::json::array();
       for (std::int64_t key : route.claims)
         claims.push_back({claim_resource(key, horizon), claim_step(key, horizon)});
-      group.push_back({{"nodes", route.nodes}, {"cost", route.cost}, {"claims", claims}});
+      nlohmann::json nodes = nlohmann::json::array();
+      for (int v : route.nodes) nodes.push_back(node_ids ? (*node_ids)[v] : nlohmann::json(v));
+      group.push_back({{"nodes", nodes}, {"cost", route.cost}, {"claims", claims}});
     }
     agvs.push_back({{"id", agv_ids[i]}, {"routes", group}});
   }
@@ -68,6 +71,37 @@ RoutingProblem RoutingProblem::from_json(const nlohmann::json& doc, const std::s
   if (json_string_field(doc, "format", "", source) != "agvroute-problem/1")
     fail_input(source, "\"format\" must be \"agvroute-problem/1\"");
   RoutingProblem problem;
+  // Node ids that are strings are numbered in order of appearance; then every id is.
+  std::shared_ptr<std::vector<nlohmann::json>> names;
+  std::map<std::string, int> number_of_name;
+  const auto agvs_list = doc.find("agvs");
+  if (agvs_list != doc.end() && agvs_list->is_array())
+    for (const auto& agv : *agvs_list)
+      if (agv.is_object() && agv.contains("routes") && agv["routes"].is_array())
+        for (const auto& r : agv["routes"])
+          if (r.is_object() && r.contains("nodes") && r["nodes"].is_array())
+            for (const auto& v : r["nodes"])
+              if (v.is_string() && !names) names = std::make_shared<std::vector<nlohmann::json>>();
+  auto read_nodes = [&](const nlohmann::json& r, const std::string& route_where) {
+    std::vector<int> nodes;
+    const auto it = r.find("nodes");
+    if (it == r.end()) return nodes;
+    if (!it->is_array()) fail_input(route_where, "\"nodes\" must be a list of node ids");
+    for (const auto& v : *it) {
+      if (names && (v.is_string() || v.is_number_integer())) {
+        const std::string key = v.is_string() ? v.get<std::string>() : v.dump();
+        auto [entry, fresh] = number_of_name.emplace(key, static_cast<int>(names->size()));
+        if (fresh) names->push_back(v);
+        nodes.push_back(entry->second);
+      } else if (v.is_number_integer() && (v.is_number_unsigned() ? v.get<std::uint64_t>() <= INT_MAX
+                                                                  : v.get<std::int64_t>() >= INT_MIN)) {
+        nodes.push_back(v.get<int>());
+      } else {
+        fail_input(route_where, "node ids must be whole numbers or strings, got " + json_shown(v));
+      }
+    }
+    return nodes;
+  };
   const auto horizon = doc.find("horizon");
   if (horizon == doc.end()) fail_input(source, "missing \"horizon\"");
   problem.horizon = json_int(*horizon, 1, kMaxHorizon, source, "\"horizon\"");
@@ -101,12 +135,7 @@ RoutingProblem RoutingProblem::from_json(const nlohmann::json& doc, const std::s
       const auto& r = (*routes)[j];
       if (!r.is_object()) fail_input(route_where, "a route must be an object");
       CandidateRoute route;
-      if (const auto nodes = r.find("nodes"); nodes != r.end()) {
-        if (!nodes->is_array()) fail_input(route_where, "\"nodes\" must be an array of node ids");
-        for (std::size_t k = 0; k < nodes->size(); ++k)
-          route.nodes.push_back(json_int((*nodes)[k], 0, std::numeric_limits<int>::max(), route_where,
-                                         fmt::format("nodes[{}]", k)));
-      }
+      route.nodes = read_nodes(r, route_where);
       if (!r.contains("cost")) fail_input(route_where, "needs a numeric \"cost\"");
       route.cost = json_number(r["cost"], -kMaxCost, kMaxCost, route_where, "\"cost\"");
       if (const auto claims = r.find("claims"); claims != r.end()) {
@@ -131,6 +160,7 @@ RoutingProblem RoutingProblem::from_json(const nlohmann::json& doc, const std::s
     }
     problem.routes.push_back(std::move(group));
   }
+  problem.node_ids = names;
   problem.finalize();
   // The first route of every AGV stays put, and together they must be a feasible plan (the
   // fallback every solver relies on).

@@ -44,23 +44,22 @@ class TaskFile {
 
 TEST(Tasks, NumbersAreCheckedForTypeAndRange) {
   const Plant plant = Plant::default_plant();
-  const int a = plant.node(plant.stations()[0]).id, b = plant.node(plant.stations()[1]).id;
+  const std::string a = plant.id_text(plant.stations()[0]), b = plant.id_text(plant.stations()[1]);
   const TaskFile file;
   auto task = [&](const std::string& id) {
     return fmt::format(R"({{"tasks": [{{"id": {}, "pickup": {}, "dropoff": {}}}]}})", id, a, b);
   };
   EXPECT_EQ(file.error(task("7"), plant), "");
   EXPECT_EQ(file.load(task("7"), plant)[0].id, 7);
-  EXPECT_EQ(file.error(task("\"t1\""), plant), "tasks[0]: \"id\" must be a whole number from 0 to 2147483647, got \"t1\"");
+  // A string id was an internal error; a huge one wrapped.
+  EXPECT_EQ(file.error(task("\"t1\""), plant),
+            "tasks[0]: \"id\" must be a whole number in -2147483648..2147483647, got \"t1\"");
   EXPECT_EQ(file.error(task("4294967303"), plant),
-            "tasks[0]: \"id\" must be a whole number from 0 to 2147483647, got 4294967303");
-  EXPECT_EQ(file.error(task("-1"), plant), "tasks[0]: \"id\" must be a whole number from 0 to 2147483647, got -1");
+            "tasks[0]: \"id\" must be a whole number in -2147483648..2147483647, got 4294967303");
   EXPECT_EQ(file.error(fmt::format(R"([{{"pickup": {}, "dropoff": 4294967296}}])", a), plant),
-            "tasks[0]: \"dropoff\" must be a whole number from 0 to 2147483647, got 4294967296");
-  EXPECT_EQ(file.error(fmt::format(R"([{{"pickup": "{}", "dropoff": {}}}])", a, b), plant),
-            "tasks[0]: needs whole-number \"pickup\" and \"dropoff\" node ids");
+            "tasks[0]: unknown node id 4294967296");
   EXPECT_NE(file.error(R"({"tasks": [{"id": 1e400, "pickup": 1, "dropoff": 2}]})", plant)
-                .find("a number beyond the range of a double"),
+                .find("malformed JSON: number overflow parsing"),
             std::string::npos);
 }
 
@@ -69,8 +68,8 @@ TEST(TasksFuzz, MutatedTaskFilesLoadOrAreRefused) {
   const auto& s = plant.stations();
   const std::vector<std::string> seeds = {
       fmt::format(R"({{"tasks": [{{"id": 0, "pickup": {}, "dropoff": {}}}, {{"pickup": {}, "dropoff": {}}}]}})",
-                  plant.node(s[0]).id, plant.node(s[1]).id, plant.node(s[2]).id, plant.node(s[0]).id),
-      fmt::format(R"([{{"pickup": {}, "dropoff": {}, "id": 5}}])", plant.node(s[3]).id, plant.node(s[4]).id)};
+                  plant.id_text(s[0]), plant.id_text(s[1]), plant.id_text(s[2]), plant.id_text(s[0])),
+      fmt::format(R"([{{"pickup": {}, "dropoff": {}, "id": 5}}])", plant.id_text(s[3]), plant.id_text(s[4]))};
   const TaskFile file;
   const auto report =
       fuzz::fuzz_loader(seeds, 1500, 0x7a5c, [&](const std::string& mutant) { file.load(mutant, plant); });
