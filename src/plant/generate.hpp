@@ -1,0 +1,53 @@
+#pragma once
+// Seeded plant generators: layouts of the kinds fleets are deployed in, for testing
+// controllers on plants nobody tuned them for (`agvroute plant generate`, `bench robustness`).
+// Every edge is 1 m; every generated plant is strongly connected (a last pass turns one-way
+// roads between strongly connected parts into two-way ones until it is), so Plant accepts it.
+//
+//   grid      two-way grid of W x H intersections, `spacing` m apart, stations on the roads
+//             (the open grids of RHCR's and the League of Robot Runners' random maps).
+//   aisles    a warehouse of W single-lane two-way aisles of H m, joined by `cross` two-way
+//             cross aisles, two stations inside every aisle, and a perimeter ring (top and
+//             bottom roads) that is one-way or two-way (`ring_two_way`): the picker-to-parts
+//             layout of Tompkins et al., Facilities Planning (4th ed., 2010), ch. 10.
+//   fishbone  a two-way spine with W dead-end spurs of H m on each side, a station at every
+//             spur's end and one inside, and a one-way return loop below (Gue & Meller,
+//             "Aisle configurations for unit-load warehouses", IIE Transactions 41, 2009).
+//   sorting   a one-way grid of W x H intersections, rows and columns alternating direction
+//             (Manhattan), induct stations as lay-bys on the west column and eject stations as
+//             lay-bys inside the grid (the parcel-sorting maps of Li et al., "Lifelong
+//             multi-agent path finding in large-scale warehouses", AAAI 2021).
+//   random    a W x H grid with a random share of its roads removed, each remaining road
+//             one-way (random direction) with probability `one_way_share`, else two-way;
+//             stations at random road nodes.
+// The same family, seed and sizes give the same plant on every machine (util/rng.hpp).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace agvroute {
+
+struct GenerateOptions {
+  std::string family = "grid";
+  std::uint64_t seed = 1;
+  int width = 0;    // 0: the family's default (see generator_defaults)
+  int height = 0;   // 0: the family's default
+  int spacing = 0;  // m between intersections / aisles / spurs; 0: the family's default
+  int stations = 0; // grid, random: number of stations; 0: the family's default
+  int cross = 1;    // aisles: number of cross aisles
+  bool ring_two_way = false;    // aisles: two-way perimeter ring
+  double one_way_share = 0.5;   // random: share of one-way roads
+};
+
+std::vector<std::string> plant_families();  // in the order above
+
+// Checks the options (InputError naming the flag: --family, --width, ...) and fills in the
+// family's defaults; call before generating anything.
+GenerateOptions checked_generate_options(GenerateOptions options);
+
+// The plant JSON (plant/plant.hpp's format), named "<family>-<seed>". Checks the options first.
+nlohmann::json generate_plant(const GenerateOptions& options);
+
+}  // namespace agvroute
