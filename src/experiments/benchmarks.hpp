@@ -2,6 +2,7 @@
 // Benchmarks that print a markdown table (`agvroute bench ...`), with a progress bar per run.
 //   deadlock: each controller with the deadlock-aware objective and with the paper's plain one,
 //             same plant, tasks and seed, one row each (docs/deadlocks.md)
+//   robustness: every solver over generated plants, the repo's plants and maps, against PIBT
 //   quality:  the share of non-trivial periods of a recorded greedy run where each solver's
 //             plan is the exact optimum, and the time per period (docs/samplers.md)
 #include <cstdint>
@@ -37,5 +38,27 @@ struct QualityBenchConfig {
   std::vector<std::string> solvers = {"sa-onehot", "sqa-reverse"};
 };
 void run_quality_bench(const QualityBenchConfig& config, std::FILE* out);
+
+// Robustness: every solver on generated plants of every family (plant/generate.hpp, two sizes
+// x `seeds` seeds each), the repo's plants and imported maps, with a light and a heavy fleet
+// (6 % and 14 % of the nodes), each run against PIBT on the same plant, fleet and tasks.
+// Prints per solver: runs, runs with a stall > stall_bound periods, unresolved deadlocks,
+// tasks against PIBT's, collisions; then the stalled runs per plant family.
+struct RobustnessPlant {
+  std::string name, family;  // family: a generator family, "repo" or "map"
+  Plant plant;
+  std::vector<int> fleets;   // AGVs per run
+};
+std::vector<RobustnessPlant> robustness_plants(int seeds, bool quick);  // generated + the repo's
+RobustnessPlant robustness_map(const std::string& name, Plant plant, bool quick);
+struct RobustnessBenchConfig {
+  std::vector<RobustnessPlant> plants;
+  std::vector<std::string> solvers;  // empty: greedy, exact, sa-onehot, sqa-reverse, pibt
+  SimulationConfig simulation;       // agvs is set per run
+  SolverOptions solver_options;
+  int stall_bound = 10;
+  std::string runs_csv;  // one row per run here, when not empty
+};
+void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out);
 
 }  // namespace agvroute::experiments
