@@ -69,6 +69,11 @@ void add_bench_robustness_command(CLI::App& app) {
       ->check(CLI::IsMember({"movingai", "rhcr-grid", "rhcr-map", "opentcs", "json"}));
   cmd->add_option("--stall-bound", flags->config.stall_bound, "periods of stall that count a run as stalled")
       ->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--rescue-after", sim.traffic.rescue_after,
+                  "periods an AGV with a task may stand before PIBT leads it out (0: off)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--rescue-hold", sim.traffic.rescue_hold, "periods a rescued AGV stays led by PIBT")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--runs-csv", flags->config.runs_csv, "write one row per run to this CSV file");
   add_solver_options(*cmd, flags->config.solver_options);
   cmd->callback([flags] { run_robustness(*flags); });

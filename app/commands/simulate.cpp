@@ -99,6 +99,12 @@ void add_simulate_command(CLI::App& app) {
                   "deadlock-aware: a dead end takes a further AGV when all inside are deeper in than it must go "
                   "(false: one AGV at a time)")
       ->capture_default_str();
+  cmd->add_option("--rescue-after", flags->config.traffic.rescue_after,
+                  "deadlock-aware: periods an AGV with a task may stand before PIBT leads it out (0: off)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--rescue-hold", flags->config.traffic.rescue_hold,
+                  "deadlock-aware: periods a rescued AGV stays led by PIBT")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--aging", flags->config.candidates.aging, "deadlock-aware: weight added per stalled period")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--priority-weight", flags->config.candidates.priority,

@@ -35,8 +35,10 @@ void PeriodController::start(const Plant& plant, const DistanceTable& distances,
   // The traffic policies, in the order they run: a later one sees what the earlier decided.
   policies_.clear();
   corridors_.reset();
+  rescue_.reset();
   if (setup.candidates.objective != Objective::deadlock_aware) return;
   const TrafficPolicyOptions& traffic = setup.traffic;
+  if (traffic.rescue_after > 0) rescue_.emplace().start(plant, distances, setup);
   const long closed_arc_cost = traffic.closed_arc_cost > 0 ? traffic.closed_arc_cost : 2 * horizon;
   if (traffic.traffic_blocks) {
     corridors_.emplace(plant);
@@ -115,6 +117,11 @@ PlannedMoves PeriodController::plan(const FleetSnapshot& fleet) {
     std::vector<int>& steps = moves.nodes.emplace_back();
     for (int t = 1; t <= horizon; ++t)
       steps.push_back(plant_->index_of(nodes[std::min<std::size_t>(t, nodes.size() - 1)]));
+  }
+  if (rescue_) {
+    const auto rescuing = std::chrono::steady_clock::now();
+    if (rescue_->apply(fleet, moves))
+      moves.solve_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - rescuing).count();
   }
   return moves;
 }

@@ -3,7 +3,10 @@
 //
 //   snapshot -> priority order -> traffic policies (control/policies/, deadlock-aware objective
 //   only) -> route restrictions -> build_problem (routing/candidates.hpp) -> Solver -> plan;
-//   a plan that breaks a constraint is replaced by the greedy plan (counted as a fallback).
+//   a plan that breaks a constraint is replaced by the greedy plan (counted as a fallback);
+//   -> the jam rescue (control/jam_rescue.hpp, deadlock-aware objective only): when an AGV has
+//   stood too long, PIBT plans the period with the stuck AGVs first and everyone else keeping
+//   the optimiser's plan unless pushed.
 //
 // The priority order, as in PIBT: the AGV that has been after its current goal longest goes
 // first; fixed tie-breakers drawn from the seed.
@@ -12,6 +15,7 @@
 #include <vector>
 
 #include "control/controller.hpp"
+#include "control/jam_rescue.hpp"
 #include "control/policies/corridor_map.hpp"
 
 namespace agvroute {
@@ -37,6 +41,7 @@ class PeriodController final : public Controller {
   ControllerSetup setup_;
   std::optional<CorridorMap> corridors_;
   std::vector<std::unique_ptr<TrafficPolicy>> policies_;
+  std::optional<JamRescue> rescue_;
   std::vector<int> goal_since_, last_goal_;
   std::vector<std::uint64_t> tie_;
 };

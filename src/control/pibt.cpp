@@ -41,10 +41,12 @@ PlannedMoves PibtController::plan(const FleetSnapshot& fleet) {
   return moves;
 }
 
-std::vector<int> PibtController::step(const std::vector<int>& at, const std::vector<int>& goals) {
+std::vector<int> PibtController::step(const std::vector<int>& at, const std::vector<int>& goals,
+                                     const PibtHints& hints) {
   const int n = static_cast<int>(at.size());
   at_ = &at;
   goals_ = &goals;
+  hints_ = hints;
   for (int i = 0; i < n; ++i) {
     if (goals[i] != last_goal_[i]) elapsed_[i] = 0;
     last_goal_[i] = goals[i];
@@ -60,8 +62,9 @@ std::vector<int> PibtController::step(const std::vector<int>& at, const std::vec
 
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
+  auto bonus = [&](int a) { return hints.priority_bonus ? (*hints.priority_bonus)[a] : 0.0; };
   std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const double pa = elapsed_[a] + tie_breaker_[a], pb = elapsed_[b] + tie_breaker_[b];
+    const double pa = elapsed_[a] + tie_breaker_[a] + bonus(a), pb = elapsed_[b] + tie_breaker_[b] + bonus(b);
     return pa != pb ? pa > pb : a < b;
   });
   for (int i : order)
@@ -80,6 +83,11 @@ bool PibtController::plan_agent(int agent, int pusher) {
   std::sort(choices.begin(), choices.end(), [&](int u, int v) {
     return cost(u) != cost(v) ? cost(u) < cost(v) : node_tie_[u] < node_tie_[v];
   });
+  if (hints_.first_choice) {
+    const int first = (*hints_.first_choice)[agent];
+    if (auto it = std::find(choices.begin(), choices.end(), first); it != choices.end())
+      std::rotate(choices.begin(), it, it + 1);
+  }
   for (int v : choices) {
     if (taken_next_[v] >= 0) continue;
     if (pusher >= 0 && v == (*at_)[pusher]) continue;  // would swap with the pusher

@@ -26,6 +26,14 @@
 
 namespace agvroute {
 
+// What another planner may add to a PIBT step (control/jam_rescue.hpp): per agent, a node it
+// tries first if it is a neighbour or its own node (-1: none), and a bonus added to its
+// priority. Without hints a step is plain PIBT.
+struct PibtHints {
+  const std::vector<int>* first_choice = nullptr;
+  const std::vector<double>* priority_bonus = nullptr;
+};
+
 class PibtController final : public Controller {
  public:
   std::string name() const override { return "pibt"; }
@@ -37,7 +45,7 @@ class PibtController final : public Controller {
 
   // Next node of every agent. `at`: node indices; `goals`: station node indices, or -1 for
   // an agent without a task (it prefers to stay, but can be pushed away).
-  std::vector<int> step(const std::vector<int>& at, const std::vector<int>& goals);
+  std::vector<int> step(const std::vector<int>& at, const std::vector<int>& goals, const PibtHints& hints = {});
 
  private:
   bool plan_agent(int agent, int pusher);
@@ -52,6 +60,7 @@ class PibtController final : public Controller {
   // Per step.
   const std::vector<int>* at_ = nullptr;
   const std::vector<int>* goals_ = nullptr;
+  PibtHints hints_;
   std::vector<int> next_, standing_now_, taken_next_;
   std::vector<std::uint64_t> node_tie_;
 };

@@ -10,6 +10,7 @@ constexpr std::uint64_t start_nodes = 0x57a27;        // distinct start nodes
 constexpr std::uint64_t task_base = 0x7a5c0000;       // + k: the k-th task of the endless list
 constexpr std::uint64_t priority_ties = 0x9a10;       // the period controller's fixed tie-breakers
 constexpr std::uint64_t pibt = 0x9b;                  // PIBT's own streams
+constexpr std::uint64_t jam_rescue = 0x9e5c;          // the jam rescue's priority orders
 constexpr std::uint64_t period_solve_base = 1000;     // + period: the solver's seed in that period
 
 }  // namespace agvroute::seed_stream

@@ -18,6 +18,10 @@ struct TrafficPolicyOptions {
   int closed_arc_cost = 0;     // d* surcharge of an arc closed for now; 0 = automatic: 2 * horizon
   int drain_after = 2;         // periods AGVs wait at a corridor's closed end before its open end closes too
   int yield_periods = 5;       // periods a yield decision lasts at most
+  // The jam rescue (control/jam_rescue.hpp): periods an AGV with a task may stand before PIBT
+  // leads it (0 = off), and for how many periods after that it stays led.
+  int rescue_after = 3;
+  int rescue_hold = 3;
 };
 
 struct TrafficDecisions {

@@ -1,0 +1,37 @@
+#pragma once
+// The way out of a jam, the last stage of the period controller (control/period_controller.hpp)
+// under the deadlock-aware objective. Where nothing is stuck, the optimisation's plan is
+// executed as it is. When some AGV with a task has not moved for `rescue_after` periods, the
+// period is planned step by step by PIBT (control/pibt.hpp; Okumura et al., AIJ 2022) over the
+// whole fleet, with
+//   - the stuck AGVs (and, for `rescue_hold` periods after, the AGVs that were stuck) first in
+//     priority, above everybody else, in an order drawn afresh every period, so each step the
+//     first of them takes its best move and pushes whoever stands in the way (priority
+//     inheritance, with backtracking), and every stuck AGV is first again and again;
+//   - every other AGV trying the optimisation's planned node first, so it keeps the optimiser's
+//     plan unless it is pushed aside; once pushed off its plan it follows PIBT for the period.
+// The result is collision-free by PIBT's construction (our occupancy model, control/checker.hpp).
+// docs/deadlocks.md says why this cannot stay stuck where PIBT's condition holds, and where it ends.
+#include <cstdint>
+#include <vector>
+
+#include "control/controller.hpp"
+#include "control/pibt.hpp"
+
+namespace agvroute {
+
+class JamRescue {
+ public:
+  void start(const Plant& plant, const DistanceTable& distances, const ControllerSetup& setup);
+  // Replaces `moves` (the optimisation's plan) by the rescue's when some AGV is stuck or still
+  // held; returns whether it did.
+  bool apply(const FleetSnapshot& fleet, PlannedMoves& moves);
+
+ private:
+  PibtController pibt_;
+  int after_ = 0, hold_ = 0;
+  std::uint64_t seed_ = 0;
+  std::vector<int> held_until_;  // last period AGV i is led as stuck, or -1
+};
+
+}  // namespace agvroute

@@ -1,0 +1,101 @@
+// The jam rescue (control/jam_rescue.hpp): it leaves the optimiser's plan alone while nothing
+// is stuck, gets stuck AGVs out, with valid moves only, and keeps a run on a plant of dead-end
+// spurs from jamming, which it does without the rescue.
+#include <gtest/gtest.h>
+
+#include "control/checker.hpp"
+#include "control/jam_rescue.hpp"
+#include "control/simulator.hpp"
+#include "plant/generate.hpp"
+#include "policy_test_support.hpp"
+#include "testing/small_plants.hpp"
+
+using namespace agvroute;
+using namespace agvroute::testing;
+
+namespace {
+
+ControllerSetup setup_for(int agvs, int rescue_after = 2) {
+  ControllerSetup setup;
+  setup.agvs = agvs;
+  setup.traffic.rescue_after = rescue_after;
+  return setup;
+}
+
+// Everyone waits where they are for `steps` steps: the plan of an optimiser that is jammed.
+PlannedMoves waiting(const FleetSnapshot& fleet, int steps) {
+  PlannedMoves moves;
+  for (int i = 0; i < fleet.size(); ++i) moves.nodes.push_back(std::vector<int>(steps, fleet.agv(i).node));
+  return moves;
+}
+
+}  // namespace
+
+TEST(JamRescue, LeavesThePlanAloneWhileNothingIsStuck) {
+  const Plant plant = testkit::corridor_with_pocket();
+  const DistanceTable distances(plant);
+  JamRescue rescue;
+  rescue.start(plant, distances, setup_for(2));
+  FleetSnapshot fleet = fleet_of(plant, distances, {{0, 8}, {9, -1}});
+  PlannedMoves moves = waiting(fleet, 3);
+  const auto before = moves.nodes;
+  EXPECT_FALSE(rescue.apply(fleet, moves));
+  EXPECT_EQ(moves.nodes, before);
+}
+
+TEST(JamRescue, HeadOnInACorridorBothGetThroughWithValidMoves) {
+  // A at the west end wants the east end, B next to it wants the west end; the only place to
+  // pass is the pocket at node 4. The "optimiser" keeps planning to wait.
+  const Plant plant = testkit::corridor_with_pocket();
+  const DistanceTable distances(plant);
+  for (int rescue_after : {2, 0}) {
+    JamRescue rescue;
+    rescue.start(plant, distances, setup_for(2, rescue_after));
+    std::vector<int> at = {plant.index_of(0), plant.index_of(1)};
+    std::vector<int> goal = {plant.index_of(8), plant.index_of(0)};
+    std::vector<int> stall = {0, 0};
+    int arrived = 0;
+    for (int period = 0; period < 60 && arrived < 2; ++period) {
+      std::vector<AgvStatus> status(2);
+      for (int i = 0; i < 2; ++i) status[i] = {at[i], goal[i], -1, false, stall[i]};
+      const FleetSnapshot fleet(plant, distances, period, 3 * period, status);
+      PlannedMoves moves = waiting(fleet, 3);
+      rescue.apply(fleet, moves);
+      const std::vector<int> start = at;
+      for (int k = 0; k < 3; ++k) {
+        const std::vector<int> before = at;
+        for (int i = 0; i < 2; ++i) at[i] = moves.nodes[i][k];
+        ASSERT_EQ(count_step_violations(plant, before, at), 0);
+        for (int i = 0; i < 2; ++i)
+          if (goal[i] >= 0 && at[i] == goal[i]) goal[i] = -1, ++arrived;
+      }
+      for (int i = 0; i < 2; ++i) stall[i] = goal[i] >= 0 && at[i] == start[i] ? stall[i] + 1 : 0;
+    }
+    if (rescue_after > 0)
+      EXPECT_EQ(arrived, 2);
+    else
+      EXPECT_EQ(arrived, 0);  // switched off, the jam stays
+  }
+}
+
+TEST(JamRescue, KeepsAFishboneRunFromStalling) {
+  GenerateOptions o;
+  o.family = "fishbone";
+  o.width = 4;
+  const Plant plant = Plant::from_json(generate_plant(o), "fishbone");
+  SimulationConfig config;
+  config.agvs = 10;
+  config.iterations = 120;
+  SimulationConfig off = config;
+  off.traffic.rescue_after = 0;
+  auto greedy_on = make_controller("greedy", {});
+  auto greedy_off = make_controller("greedy", {});
+  const SimulationResult with = simulate(plant, *greedy_on, config);
+  const SimulationResult without = simulate(plant, *greedy_off, off);
+  EXPECT_EQ(with.collisions, 0);
+  // Not a proof of the 10-period bound (docs/deadlocks.md says where the argument ends), but
+  // the jam is gone: without the rescue most AGVs stand for most of the run.
+  EXPECT_LE(with.max_stall_periods, 20);
+  EXPECT_GT(without.max_stall_periods, 60);
+  EXPECT_GT(with.completed_tasks, without.completed_tasks);
+}
