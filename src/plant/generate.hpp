@@ -32,10 +32,12 @@ namespace agvroute {
 struct GenerateOptions {
   std::string family = "grid";
   std::uint64_t seed = 1;
-  int width = 0;    // 0: the family's default (see generator_defaults)
-  int height = 0;   // 0: the family's default
-  int spacing = 0;  // m between intersections / aisles / spurs; 0: the family's default
-  int stations = 0; // grid, random: number of stations; 0: the family's default
+  // 0 = the family's default: grid 5 x 4, aisles 8 aisles of 8 m, fishbone 6 spurs of 3 m a
+  // side, sorting 6 x 6, random 5 x 5; spacing 3 m (fishbone 2 m); 12 stations (grid, random).
+  int width = 0;    // grid/sorting/random: intersections across; aisles: aisles; fishbone: spurs a side
+  int height = 0;   // grid/sorting/random: intersections down; aisles: aisle length (m); fishbone: spur length (m)
+  int spacing = 0;  // m between intersections / aisles / spurs
+  int stations = 0; // grid, random: number of stations (the other families place their own)
   int cross = 1;    // aisles: number of cross aisles
   bool ring_two_way = false;    // aisles: two-way perimeter ring
   double one_way_share = 0.5;   // random: share of one-way roads
