@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "control/controller.hpp"
 #include "control/simulator.hpp"
+#include "util/errors.hpp"
 #include "util/files.hpp"
 #include "util/progress.hpp"
 
@@ -16,16 +17,22 @@ namespace {
 
 struct SimulateFlags {
   std::string plant_file, tasks_file, out_dir, dump_dir, solver = "greedy";
-  std::vector<int> starts;
+  std::vector<std::string> starts;  // node ids as text, resolved on the plant
   SimulationConfig config;
   SolverOptions solver_options;
+  FaultFlags faults;
 };
 
 void run_simulate(const SimulateFlags& flags) {
   const Plant plant = flags.plant_file.empty() ? Plant::default_plant() : Plant::load(flags.plant_file);
   SimulationConfig config = flags.config;
-  config.start_nodes = flags.starts;
+  for (const std::string& id : flags.starts) {
+    const int index = plant.find_text(id);
+    if (index < 0) fail_input("--starts", fmt::format("unknown node id {}", id));
+    config.start_nodes.push_back(plant.node(index).id);
+  }
   if (!flags.tasks_file.empty()) config.tasks = load_tasks(flags.tasks_file, plant);
+  config.faults = fault_config(flags.faults, plant, config.agvs);
   if (!flags.dump_dir.empty()) config.dump_problems = flags.dump_dir;
   auto controller = make_controller(flags.solver, flags.solver_options);
   choose_start_nodes(plant, config);  // reject bad starts before anything runs
@@ -54,6 +61,10 @@ void run_simulate(const SimulateFlags& flags) {
   fmt::print("  fallbacks         {}\n", result.fallbacks);
   fmt::print("  max stall         {} periods\n", result.max_stall_periods);
   fmt::print("  deadlocks         {} detected, {} resolved\n", result.deadlocks_detected, result.deadlocks_resolved);
+  if (config.faults.any())
+    fmt::print("  faults            {} delays, {} breakdowns, {} interlock holds, {} tasks handed back\n",
+               result.faults.delays.size(), result.faults.breakdowns.size(), result.faults.holds.size(),
+               result.faults.released_tasks);
   fmt::print("  problem size      {:.1f} routes (max {})\n", summary["problem_size"]["mean"].get<double>(),
              summary["problem_size"]["max"].get<int>());
   fmt::print("  solve time        p50 {:.3f} ms, p99 {:.3f} ms\n", summary["solve_ms"]["p50"].get<double>(),
@@ -119,11 +130,12 @@ void add_simulate_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--tasks", flags->tasks_file, "task file (JSON); default: drawn from the seed")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--starts", flags->starts, "start node ids, one per AGV; default: drawn from the seed")
+  cmd->add_option("--starts", flags->starts, "start node ids (integers or strings, comma-separated), one per AGV; default: drawn from the seed")
       ->delimiter(',');
   cmd->add_option("--out", flags->out_dir, "write summary.json, trace.json and plant.json here");
   cmd->add_option("--dump-problems", flags->dump_dir, "write every period's problem as NNNNNN.json and .lp here");
   add_solver_options(*cmd, flags->solver_options);
+  add_fault_options(*cmd, flags->faults);
   cmd->callback([flags] { run_simulate(*flags); });
 }
 

@@ -8,6 +8,7 @@
 
 #include "control/policies/corridor_flow.hpp"
 #include "control/policies/dead_end_stack.hpp"
+#include "control/policies/fault_obstacles.hpp"
 #include "control/policies/yield_rule.hpp"
 #include "control/seed_streams.hpp"
 #include "solvers/greedy.hpp"
@@ -37,6 +38,7 @@ void PeriodController::start(const Plant& plant, const DistanceTable& distances,
   corridors_.reset();
   rescue_.reset();
   if (setup.candidates.objective != Objective::deadlock_aware) return;
+  policies_.push_back(std::make_unique<FaultObstacles>());  // nothing to do on a fault-free floor
   const TrafficPolicyOptions& traffic = setup.traffic;
   if (traffic.rescue_after > 0) rescue_.emplace().start(plant, distances, setup);
   const long closed_arc_cost = traffic.closed_arc_cost > 0 ? traffic.closed_arc_cost : 2 * horizon;

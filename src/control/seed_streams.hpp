@@ -12,5 +12,6 @@ constexpr std::uint64_t priority_ties = 0x9a10;       // the period controller's
 constexpr std::uint64_t pibt = 0x9b;                  // PIBT's own streams
 constexpr std::uint64_t jam_rescue = 0x9e5c;          // the jam rescue's priority orders
 constexpr std::uint64_t period_solve_base = 1000;     // + period: the solver's seed in that period
+constexpr std::uint64_t faults = 0xfa17;              // delays and breakdowns (control/faults.hpp)
 
 }  // namespace agvroute::seed_stream
