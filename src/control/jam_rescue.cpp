@@ -20,7 +20,8 @@ bool JamRescue::apply(const FleetSnapshot& fleet, PlannedMoves& moves) {
   bool any = false;
   for (int i = 0; i < n; ++i) {
     const AgvStatus& agv = fleet.agv(i);
-    if (agv.goal >= 0 && agv.stall_periods >= after_) held_until_[i] = period + hold_;
+    // A broken-down AGV stands because it must (control/faults.hpp), not because it is stuck.
+    if (agv.goal >= 0 && agv.broken_steps == 0 && agv.stall_periods >= after_) held_until_[i] = period + hold_;
     led[i] = agv.goal >= 0 && held_until_[i] >= period;
     any = any || led[i];
   }
@@ -41,6 +42,7 @@ bool JamRescue::apply(const FleetSnapshot& fleet, PlannedMoves& moves) {
     // another gets to go first in a later period.
     if (led[i]) bonus[i] = 1e9 * (1 + order.uniform());
   }
+  pibt_.observe_faults(fleet);  // broken-down AGVs stay, blocked nodes and segments are not entered
   std::vector<std::vector<int>> nodes(n);
   const int steps = moves.steps();
   for (int k = 0; k < steps; ++k) {

@@ -27,20 +27,24 @@ void PibtController::start(const Plant& plant, const DistanceTable& distances, c
   for (int i = 0; i < setup.agvs; ++i) tie_breaker_.push_back(rng.uniform());
 }
 
-PlannedMoves PibtController::plan(const FleetSnapshot& fleet) {
-  std::vector<int> at(fleet.size()), goals(fleet.size());
+void PibtController::observe_faults(const FleetSnapshot& fleet) {
   frozen_.assign(fleet.size(), false);
-  for (int i = 0; i < fleet.size(); ++i) {
-    at[i] = fleet.agv(i).node;
-    goals[i] = fleet.agv(i).goal;
-    frozen_[i] = fleet.agv(i).broken_steps > 0;
-  }
+  for (int i = 0; i < fleet.size(); ++i) frozen_[i] = fleet.agv(i).broken_steps > 0;
   blocked_node_.assign(plant_->num_nodes(), false);
   blocked_segment_.assign(plant_->num_segments(), false);
   for (const BlockedResource& b : fleet.blocked()) {
     if (b.node >= 0) blocked_node_[b.node] = true;
     if (b.segment >= 0) blocked_segment_[b.segment] = true;
   }
+}
+
+PlannedMoves PibtController::plan(const FleetSnapshot& fleet) {
+  std::vector<int> at(fleet.size()), goals(fleet.size());
+  for (int i = 0; i < fleet.size(); ++i) {
+    at[i] = fleet.agv(i).node;
+    goals[i] = fleet.agv(i).goal;
+  }
+  observe_faults(fleet);
   PlannedMoves moves;
   const auto started = std::chrono::steady_clock::now();
   const std::vector<int> next = step(at, goals);

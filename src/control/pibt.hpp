@@ -46,6 +46,9 @@ class PibtController final : public Controller {
   // Next node of every agent. `at`: node indices; `goals`: station node indices, or -1 for
   // an agent without a task (it prefers to stay, but can be pushed away).
   std::vector<int> step(const std::vector<int>& at, const std::vector<int>& goals, const PibtHints& hints = {});
+  // Takes the snapshot's broken-down AGVs and blocked resources into the following steps
+  // (plan() does it itself; a caller of step() calls it first).
+  void observe_faults(const FleetSnapshot& fleet);
 
  private:
   bool plan_agent(int agent, int pusher);

@@ -57,7 +57,11 @@ TEST(JamRescue, HeadOnInACorridorBothGetThroughWithValidMoves) {
     int arrived = 0;
     for (int period = 0; period < 60 && arrived < 2; ++period) {
       std::vector<AgvStatus> status(2);
-      for (int i = 0; i < 2; ++i) status[i] = {at[i], goal[i], -1, false, stall[i]};
+      for (int i = 0; i < 2; ++i) {
+        status[i].node = at[i];
+        status[i].goal = goal[i];
+        status[i].stall_periods = stall[i];
+      }
       const FleetSnapshot fleet(plant, distances, period, 3 * period, status);
       PlannedMoves moves = waiting(fleet, 3);
       rescue.apply(fleet, moves);
