@@ -103,3 +103,23 @@ TEST(JamRescue, KeepsAFishboneRunFromStalling) {
   EXPECT_GT(without.max_stall_periods, 60);
   EXPECT_GT(with.completed_tasks, without.completed_tasks);
 }
+
+TEST(JamRescue, AgvsThatAreNotStuckKeepTheOptimisersPlanUnlessPushed) {
+  // A is stuck at the west end; C, far off in the east with a task, was planned to wait (the
+  // optimiser's choice, say to let someone pass). The rescue moves A and leaves C's plan.
+  const Plant plant = testkit::corridor_with_pocket();
+  const DistanceTable distances(plant);
+  JamRescue rescue;
+  rescue.start(plant, distances, setup_for(2));
+  std::vector<AgvStatus> status(2);
+  status[0].node = plant.index_of(0);
+  status[0].goal = plant.index_of(8);
+  status[0].stall_periods = 3;
+  status[1].node = plant.index_of(7);
+  status[1].goal = plant.index_of(0);
+  const FleetSnapshot fleet(plant, distances, 5, 15, status);
+  PlannedMoves moves = waiting(fleet, 3);
+  ASSERT_TRUE(rescue.apply(fleet, moves));
+  EXPECT_EQ(moves.nodes[0], (std::vector<int>{plant.index_of(1), plant.index_of(2), plant.index_of(3)}));
+  EXPECT_EQ(moves.nodes[1], std::vector<int>(3, plant.index_of(7)));  // plain PIBT would head west
+}
