@@ -27,20 +27,24 @@ void PibtController::start(const Plant& plant, const DistanceTable& distances, c
   for (int i = 0; i < setup.agvs; ++i) tie_breaker_.push_back(rng.uniform());
 }
 
-PlannedMoves PibtController::plan(const FleetSnapshot& fleet) {
-  std::vector<int> at(fleet.size()), goals(fleet.size());
+void PibtController::observe_faults(const FleetSnapshot& fleet) {
   frozen_.assign(fleet.size(), false);
-  for (int i = 0; i < fleet.size(); ++i) {
-    at[i] = fleet.agv(i).node;
-    goals[i] = fleet.agv(i).goal;
-    frozen_[i] = fleet.agv(i).broken_steps > 0;
-  }
+  for (int i = 0; i < fleet.size(); ++i) frozen_[i] = fleet.agv(i).broken_steps > 0;
   blocked_node_.assign(plant_->num_nodes(), false);
   blocked_segment_.assign(plant_->num_segments(), false);
   for (const BlockedResource& b : fleet.blocked()) {
     if (b.node >= 0) blocked_node_[b.node] = true;
     if (b.segment >= 0) blocked_segment_[b.segment] = true;
   }
+}
+
+PlannedMoves PibtController::plan(const FleetSnapshot& fleet) {
+  std::vector<int> at(fleet.size()), goals(fleet.size());
+  for (int i = 0; i < fleet.size(); ++i) {
+    at[i] = fleet.agv(i).node;
+    goals[i] = fleet.agv(i).goal;
+  }
+  observe_faults(fleet);
   PlannedMoves moves;
   const auto started = std::chrono::steady_clock::now();
   const std::vector<int> next = step(at, goals);
@@ -49,10 +53,12 @@ PlannedMoves PibtController::plan(const FleetSnapshot& fleet) {
   return moves;
 }
 
-std::vector<int> PibtController::step(const std::vector<int>& at, const std::vector<int>& goals) {
+std::vector<int> PibtController::step(const std::vector<int>& at, const std::vector<int>& goals,
+                                     const PibtHints& hints) {
   const int n = static_cast<int>(at.size());
   at_ = &at;
   goals_ = &goals;
+  hints_ = hints;
   for (int i = 0; i < n; ++i) {
     if (goals[i] != last_goal_[i]) elapsed_[i] = 0;
     last_goal_[i] = goals[i];
@@ -73,8 +79,9 @@ std::vector<int> PibtController::step(const std::vector<int>& at, const std::vec
 
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
+  auto bonus = [&](int a) { return hints.priority_bonus ? (*hints.priority_bonus)[a] : 0.0; };
   std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const double pa = elapsed_[a] + tie_breaker_[a], pb = elapsed_[b] + tie_breaker_[b];
+    const double pa = elapsed_[a] + tie_breaker_[a] + bonus(a), pb = elapsed_[b] + tie_breaker_[b] + bonus(b);
     return pa != pb ? pa > pb : a < b;
   });
   for (int i : order)
@@ -93,6 +100,11 @@ bool PibtController::plan_agent(int agent, int pusher) {
   std::sort(choices.begin(), choices.end(), [&](int u, int v) {
     return cost(u) != cost(v) ? cost(u) < cost(v) : node_tie_[u] < node_tie_[v];
   });
+  if (hints_.first_choice) {
+    const int first = (*hints_.first_choice)[agent];
+    if (auto it = std::find(choices.begin(), choices.end(), first); it != choices.end())
+      std::rotate(choices.begin(), it, it + 1);
+  }
   for (int v : choices) {
     if (taken_next_[v] >= 0) continue;
     if (v != here && !blocked_node_.empty() &&
