@@ -3,6 +3,7 @@
 // paper's plain one (and pibt), same plant, tasks and seed, and prints one table row each.
 #include <filesystem>
 #include <memory>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -11,12 +12,17 @@
 #include "control/simulator.hpp"
 #include "util/progress.hpp"
 
+namespace agvroute::embedded {
+extern const std::string_view warehouse_two_way_plant_json;
+extern const std::string_view mixed_plant_json;
+}  // namespace agvroute::embedded
+
 namespace agvroute::cli {
 
 namespace {
 
 struct BenchFlags {
-  std::string plants_dir = "plants";
+  std::string plants_dir;  // empty: the built-in copies of plants/*.json
   SimulationConfig config;
   SolverOptions solver_options;
   std::vector<std::string> solvers;
@@ -30,9 +36,14 @@ void run_deadlock_bench(const BenchFlags& flags) {
       if (name == "sa-onehot") solvers.push_back(name);
     solvers.push_back("pibt");
   }
+  // The repository's plants/ files, compiled in (CMakeLists.txt), unless --plants-dir names a folder.
+  auto bench_plant = [&](const std::string& file, std::string_view built_in) {
+    if (!flags.plants_dir.empty()) return Plant::load(std::filesystem::path(flags.plants_dir) / file);
+    return Plant::from_json(nlohmann::json::parse(built_in), "built-in " + file);
+  };
   const std::vector<std::pair<std::string, Plant>> plants = {
-      {"warehouse-two-way", Plant::load(std::filesystem::path(flags.plants_dir) / "warehouse-two-way.json")},
-      {"mixed", Plant::load(std::filesystem::path(flags.plants_dir) / "mixed.json")},
+      {"warehouse-two-way", bench_plant("warehouse-two-way.json", embedded::warehouse_two_way_plant_json)},
+      {"mixed", bench_plant("mixed.json", embedded::mixed_plant_json)},
       {"default", Plant::default_plant()}};
   fmt::print("{} AGVs, {} periods of {} steps, seed {}, annealers {} reads per period\n\n", flags.config.agvs,
              flags.config.iterations, flags.config.candidates.horizon, flags.config.seed, flags.solver_options.reads);
@@ -68,7 +79,8 @@ void add_bench_command(CLI::App& app) {
   auto flags = std::make_shared<BenchFlags>();
   CLI::App* cmd = bench->add_subcommand(
       "deadlock", "deadlock-aware vs the paper's objective, and pibt, on the two-way warehouse and the default plant");
-  cmd->add_option("--plants-dir", flags->plants_dir, "folder holding warehouse-two-way.json and mixed.json")->capture_default_str();
+  cmd->add_option("--plants-dir", flags->plants_dir, "folder holding warehouse-two-way.json and mixed.json (default: the copies built in from plants/)")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--agvs", flags->config.agvs, "number of AGVs")->capture_default_str();
   cmd->add_option("--iterations", flags->config.iterations, "number of periods")->capture_default_str();
   cmd->add_option("--seed", flags->config.seed, "seed for start nodes and tasks")->capture_default_str();

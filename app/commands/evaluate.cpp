@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "commands/flag_checks.hpp"
+#include "io/qubo_formats.hpp"
 #include "samplers/report.hpp"
 #include "samplers/sampler_common.hpp"
 #include "solvers/exact.hpp"
@@ -29,7 +31,10 @@ std::vector<std::uint8_t> load_initial_state(const RoutingProblem& problem, cons
     const auto& a = doc["assignment"];
     Assignment assignment;
     if (a.is_array())
-      for (const auto& v : a) assignment.push_back(v.is_number_integer() ? v.get<int>() : -1);
+      for (const auto& v : a)
+        assignment.push_back(v.is_number_integer() && v.get<long long>() >= 0 && v.get<long long>() < 1'000'000
+                                 ? v.get<int>()
+                                 : -1);
     if (!a.is_array() || !is_valid_assignment(problem, assignment))
       fail_input(path, fmt::format("assignment: expected one route index per AGV ({} AGVs) within its routes",
                                    problem.num_agvs()));
@@ -39,7 +44,8 @@ std::vector<std::uint8_t> load_initial_state(const RoutingProblem& problem, cons
   std::vector<int> values;
   bool spin = false;
   for (std::size_t k = 0; k < doc.size(); ++k) {
-    if (!doc[k].is_number_integer()) fail_input(path, fmt::format("initial_state[{}]: expected an integer", k));
+    if (!doc[k].is_number_integer() || doc[k].get<long long>() < -1 || doc[k].get<long long>() > 1)
+      fail_input(path, fmt::format("initial_state[{}]: expected 0 or 1 (or -1/+1), got {}", k, doc[k].dump()));
     values.push_back(doc[k].get<int>());
     spin = spin || values.back() == -1;
   }
@@ -48,8 +54,10 @@ std::vector<std::uint8_t> load_initial_state(const RoutingProblem& problem, cons
 
 void run_evaluate(const EvaluateFlags& flags) {
   const RoutingProblem problem = RoutingProblem::load(flags.instance);
-  const SampleSet set = load_sample_set(flags.samples_file);
+  SampleSet set = load_sample_set(flags.samples_file, variable_labels(problem));
   check_matches(problem, set, flags.samples_file);
+  // Never trust the file's energies: every sample is judged by the instance's QUBO.
+  const EnergyCheck energies = recompute_energies(problem, set);
   const std::vector<std::uint8_t> initial = flags.initial_state_file.empty()
                                                 ? to_variables(problem, greedy_plan(problem))
                                                 : load_initial_state(problem, flags.initial_state_file);
@@ -58,7 +66,22 @@ void run_evaluate(const EvaluateFlags& flags) {
   nlohmann::json out = sample_report(problem, set, e_min, &initial);
   out["e_min_proven"] = exact.proven_optimal;
   out["initial_state"] = flags.initial_state_file.empty() ? "greedy" : flags.initial_state_file;
+  out["energy_check"] = {{"rows", set.num_rows()},
+                         {"disagreeing_rows", energies.disagreeing_rows},
+                         {"offset_omitted", energies.offset_omitted},
+                         {"qubo_offset", energies.offset}};
   fmt::print("{}\n", out.dump());
+  if (energies.offset_omitted)
+    fmt::print(stderr,
+               "agvroute: note: {}: the energies omit the QUBO offset ({:g}), as sample_qubo(Q, ...) returns them; "
+               "the instance's energies (offset included) are used\n",
+               flags.samples_file, energies.offset);
+  if (energies.disagreeing_rows > 0)
+    fmt::print(stderr,
+               "agvroute: warning: {}: {} of {} samples have an energy that disagrees with the instance's QUBO "
+               "(row {}: file {:g}, instance {:g}); the instance's energies are used\n",
+               flags.samples_file, energies.disagreeing_rows, set.num_rows(), energies.first_row,
+               energies.first_claimed, energies.first_recomputed);
 }
 
 void add_evaluate_command(CLI::App& app) {
@@ -72,7 +95,7 @@ void add_evaluate_command(CLI::App& app) {
                   "JSON {\"assignment\": [...]} or [0/1 per variable] for the same/ground/other shares (default: greedy plan)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--time-limit", flags->time_limit_s, "time limit of the exact solve giving E_min (s)")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(finite_number(0, kMaxTimeLimitS, true));
   cmd->callback([flags] { run_evaluate(*flags); });
 }
 

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "commands/flag_checks.hpp"
 #include "experiments/experiments.hpp"
 #include "util/errors.hpp"
 
@@ -105,14 +106,16 @@ void run_reproduce(const ExperimentFlags& flags) {
 }
 
 void add_flags(CLI::App& cmd, ExperimentFlags& flags) {
-  cmd.add_option("--out", flags.out_dir, "output folder (CSV files; a rerun resumes what is there)")->required();
+  cmd.add_option("--out", flags.out_dir, "output folder (CSV files; a rerun resumes what is there)")->required()
+      ->check(output_dir());
   cmd.add_flag("--quick", flags.quick, "small sizes: a first look in a few minutes");
   cmd.add_flag("--smoke", flags.smoke, "tiny sizes: seconds, for the test suite");
-  cmd.add_option("--seed", flags.seed, "master seed of every scenario and sampler")->capture_default_str();
+  cmd.add_option("--seed", flags.seed, "master seed of every scenario and sampler (0 to 2^64 - 1)")->capture_default_str()
+      ->check(seed_number());
   cmd.add_option("--reads", flags.reads, "annealer reads per problem/period instead of the scale's (e.g. the paper's 1000)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, kMaxReads));
   cmd.add_option("--threads", flags.threads, "jobs run in parallel; results do not depend on it")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(whole_number(1, kMaxThreads));
 }
 
 void add_experiment_command(CLI::App& app) {

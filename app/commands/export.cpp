@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "commands/flag_checks.hpp"
 #include "io/dwave_params.hpp"
 #include "io/milp_formats.hpp"
 #include "io/qubo_formats.hpp"
@@ -44,16 +45,23 @@ void add_export_command(CLI::App& app) {
                   "coo | bqm-json | qbsolv | ising-json (the QUBO), lp | mps (the MILP), dwave-params (QPU call)")
       ->required()
       ->check(CLI::IsMember({"coo", "bqm-json", "qbsolv", "ising-json", "lp", "mps", "dwave-params"}));
-  cmd->add_option("--out", flags->out, "output file; default: standard output");
+  cmd->add_option("--out", flags->out, "output file; default: standard output")
+      ->check(output_file());
   cmd->add_option("--mode", flags->dwave.mode, "dwave-params: reverse (from the greedy plan) or forward")
-      ->capture_default_str();
-  cmd->add_option("--reversal-distance", flags->dwave.reversal_distance, "dwave-params: r, reverse to s = 1 - r")
-      ->capture_default_str();
-  cmd->add_option("--pause-us", flags->dwave.pause_us, "dwave-params: pause at s = 1 - r (us)")->capture_default_str();
+      ->capture_default_str()->check(CLI::IsMember({"reverse", "forward"}));
+  cmd->add_option("--reversal-distance", flags->dwave.reversal_distance,
+                  "dwave-params: r, strictly between 0 and 1; reverse to s = 1 - r")
+      ->capture_default_str()->check(finite_number(0, 1));
+  cmd->add_option("--pause-us", flags->dwave.pause_us, "dwave-params: pause at s = 1 - r (us; 0 = no pause)")
+      ->capture_default_str()->check(finite_number(0, kMaxDWaveAnnealUs));
   cmd->add_option("--anneal-us", flags->dwave.total_us,
-                  "dwave-params: whole anneal (us); default 13.3 reverse, 20 forward");
-  cmd->add_option("--reads", flags->dwave.reads, "dwave-params: num_reads")->capture_default_str();
+                  fmt::format("dwave-params: whole anneal (us, > 0 and at most {:g}); default 13.3 reverse, 20 forward",
+                              kMaxDWaveAnnealUs))
+      ->check(finite_number(0, kMaxDWaveAnnealUs, true));
+  cmd->add_option("--reads", flags->dwave.reads, fmt::format("dwave-params: num_reads, 1 to {}", kMaxDWaveReads))
+      ->capture_default_str()->check(whole_number(1, kMaxDWaveReads));
   cmd->callback([flags] {
+    if (flags->format == "dwave-params") check_dwave_params_options(flags->dwave);
     const RoutingProblem problem = RoutingProblem::load(flags->instance);
     const std::string text = export_text(problem, *flags);
     if (flags->out.empty()) {

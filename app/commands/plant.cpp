@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "commands/flag_checks.hpp"
 #include "plant/plant.hpp"
 #include "util/files.hpp"
 
@@ -28,7 +29,7 @@ void add_plant_command(CLI::App& app) {
 
   auto out_file = std::make_shared<std::string>();
   CLI::App* def = plant_cmd->add_subcommand("default", "write the built-in default plant as JSON");
-  def->add_option("--out", *out_file, "output file; default: standard output");
+  def->add_option("--out", *out_file, "output file; default: standard output")->check(output_file());
   def->callback([out_file] {
     const std::string text = Plant::default_plant().to_json().dump(1) + "\n";
     if (out_file->empty()) {

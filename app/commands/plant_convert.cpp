@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "commands/flag_checks.hpp"
 #include "io/plant_formats.hpp"
 #include "util/errors.hpp"
 #include "util/files.hpp"
@@ -22,7 +23,7 @@ void run_convert(const ConvertFlags& flags) {
   const std::string from = flags.from.empty() ? guess_plant_format(flags.input, text) : flags.from;
   if (from.empty())
     fail_input(flags.input, "cannot tell the format from the name; give --from movingai|rhcr-grid|rhcr-map|opentcs|json");
-  std::string output;
+  std::string output, summary;
   if (from == "json") {
     if (flags.to == "json") fail_input("--to", "converting JSON to JSON: give --to movingai or --to rhcr-grid");
     const Plant plant = Plant::load(flags.input);
@@ -32,7 +33,7 @@ void run_convert(const ConvertFlags& flags) {
     const ImportedPlant imported = import_plant(text, from, flags.input);
     const Plant plant = Plant::from_json(imported.plant, flags.input);
     output = imported.plant.dump(1) + "\n";
-    fmt::print(stderr, "plant convert: {} nodes ({} stations), {} roads{}\n", plant.num_nodes(),
+    summary = fmt::format("plant convert: {} nodes ({} stations), {} roads{}\n", plant.num_nodes(),
                plant.stations().size(), imported.plant["edges"].size(),
                imported.dropped_nodes ? fmt::format("; dropped {} nodes outside the largest strongly connected part",
                                                     imported.dropped_nodes)
@@ -43,6 +44,9 @@ void run_convert(const ConvertFlags& flags) {
   } else {
     write_text_file_atomically(flags.out, output);
   }
+  // Only once the output is complete: an error after it would make two lines.
+  finish_standard_output();
+  fmt::print(stderr, "{}", summary);
 }
 
 void add_plant_convert_command(CLI::App& app) {
@@ -56,7 +60,7 @@ void add_plant_convert_command(CLI::App& app) {
   cmd->add_option("--to", flags->to, "json (from the other formats), or movingai | rhcr-grid (from json)")
       ->capture_default_str()
       ->check(CLI::IsMember({"json", "movingai", "rhcr-grid"}));
-  cmd->add_option("--out", flags->out, "output file; default: standard output");
+  cmd->add_option("--out", flags->out, "output file; default: standard output")->check(output_file());
   cmd->callback([flags] { run_convert(*flags); });
 }
 

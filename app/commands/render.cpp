@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "commands/flag_checks.hpp"
 #include "render/render.hpp"
 #include "util/files.hpp"
 
@@ -24,7 +25,7 @@ void add_render_command(CLI::App& app) {
   plant_cmd->add_option("--plant", flags->plant_file, "plant file (JSON); default: the built-in factory floor")
       ->check(CLI::ExistingFile);
   plant_cmd->add_flag("--labels", flags->labels, "write node ids beside the nodes");
-  plant_cmd->add_option("--out", flags->out_file, "output SVG file")->required();
+  plant_cmd->add_option("--out", flags->out_file, "output SVG file")->required()->check(output_file());
   plant_cmd->callback([flags] {
     const Plant plant = flags->plant_file.empty() ? Plant::default_plant() : Plant::load(flags->plant_file);
     SvgOptions options;
@@ -36,7 +37,7 @@ void add_render_command(CLI::App& app) {
   CLI::App* replay_cmd = render->add_subcommand(
       "replay", "write one self-contained HTML page that replays a simulation directory");
   replay_cmd->add_option("simdir", flags->sim_dir, "directory written by `agvroute simulate --out`")->required();
-  replay_cmd->add_option("--out", flags->out_file, "output HTML file")->required();
+  replay_cmd->add_option("--out", flags->out_file, "output HTML file")->required()->check(output_file());
   replay_cmd->callback([flags] {
     const Replay replay = load_replay(flags->sim_dir);
     write_text_file_atomically(flags->out_file, replay_html(replay));

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "commands/flag_checks.hpp"
 #include "control/pibt.hpp"
 #include "control/simulator.hpp"
 #include "util/files.hpp"
@@ -39,10 +40,9 @@ void run_simulate(const SimulateFlags& flags) {
   }
   const nlohmann::json summary = summary_json(result);
   if (!flags.out_dir.empty()) {
-    const std::filesystem::path out = flags.out_dir;
-    write_text_file_atomically(out / "plant.json", plant.to_json().dump(1) + "\n");
-    write_text_file_atomically(out / "trace.json", trace_json(result).dump() + "\n");
-    write_text_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+    write_folder_atomically(flags.out_dir, {{"plant.json", plant.to_json().dump(1) + "\n"},
+                                            {"trace.json", trace_json(result).dump() + "\n"},
+                                            {"summary.json", summary.dump(2) + "\n"}});
   }
   const std::string objective = summary["objective"].get<std::string>();
   fmt::print("solver {}{}: {} AGVs, {} periods of {} steps on {}\n", result.solver,
@@ -70,11 +70,15 @@ void add_simulate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("simulate", "run the fleet for a number of periods and report what it achieved");
   cmd->add_option("--plant", flags->plant_file, "plant file (JSON); default: the built-in factory floor")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--agvs", flags->config.agvs, "number of AGVs")->capture_default_str();
-  cmd->add_option("--iterations", flags->config.iterations, "number of periods")->capture_default_str();
-  cmd->add_option("--horizon", flags->config.candidates.horizon, "steps per period (H)")->capture_default_str();
-  cmd->add_option("--candidates", flags->config.candidates.candidates, "candidate routes per AGV (K)")
-      ->capture_default_str();
+  cmd->add_option("--agvs", flags->config.agvs, fmt::format("number of AGVs, 1 to {}", kMaxAgvs))
+      ->capture_default_str()->check(whole_number(1, kMaxAgvs));
+  cmd->add_option("--iterations", flags->config.iterations, fmt::format("number of periods, 1 to {}", kMaxIterations))
+      ->capture_default_str()->check(whole_number(1, kMaxIterations));
+  cmd->add_option("--horizon", flags->config.candidates.horizon, fmt::format("steps per period (H), 1 to {}", kMaxHorizon))
+      ->capture_default_str()->check(whole_number(1, kMaxHorizon));
+  cmd->add_option("--candidates", flags->config.candidates.candidates,
+                  fmt::format("candidate routes per AGV (K), 1 to {}", kMaxCandidates))
+      ->capture_default_str()->check(whole_number(1, kMaxCandidates));
   std::string names;
   for (const auto& name : controller_names()) names += (names.empty() ? "" : ", ") + name;
   cmd->add_option("--solver", flags->solver, "solver: " + names)->capture_default_str();
@@ -100,23 +104,25 @@ void add_simulate_command(CLI::App& app) {
                   "(false: one AGV at a time)")
       ->capture_default_str();
   cmd->add_option("--aging", flags->config.candidates.aging, "deadlock-aware: weight added per stalled period")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()->check(finite_number(0, 1e6));
   cmd->add_option("--priority-weight", flags->config.candidates.priority,
                   "deadlock-aware: weight spread of the priority order")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()->check(finite_number(0, 1e6));
   cmd->add_option("--deadlock-wait", flags->config.deadlock_wait,
                   "periods of waiting on a chain into a cycle or a parked AGV that count as a deadlock")
-      ->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", flags->config.seed, "seed for start nodes, tasks and stochastic solvers")
-      ->capture_default_str();
-  cmd->add_option("--speed", flags->config.speed_mps, "AGV speed (m/s); one 1 m arc per step")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(whole_number(1, 1'000'000));
+  cmd->add_option("--seed", flags->config.seed, "seed for start nodes, tasks and stochastic solvers (0 to 2^64 - 1)")
+      ->capture_default_str()->check(seed_number());
+  cmd->add_option("--speed", flags->config.speed_mps, "AGV speed (m/s, > 0 and at most 100); one 1 m arc per step")
+      ->capture_default_str()->check(finite_number(0, 100, true));
   cmd->add_option("--tasks", flags->tasks_file, "task file (JSON); default: drawn from the seed")
       ->check(CLI::ExistingFile);
   cmd->add_option("--starts", flags->starts, "start node ids, one per AGV; default: drawn from the seed")
       ->delimiter(',');
-  cmd->add_option("--out", flags->out_dir, "write summary.json, trace.json and plant.json here");
-  cmd->add_option("--dump-problems", flags->dump_dir, "write every period's problem as NNNNNN.json and .lp here");
+  cmd->add_option("--out", flags->out_dir, "write summary.json, trace.json and plant.json here (all or none)")
+      ->check(output_dir({"plant.json", "trace.json", "summary.json"}));
+  cmd->add_option("--dump-problems", flags->dump_dir, "write every period's problem as NNNNNN.json and .lp here")
+      ->check(output_dir());
   add_solver_options(*cmd, flags->solver_options);
   cmd->callback([flags] { run_simulate(*flags); });
 }

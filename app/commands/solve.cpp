@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "commands/flag_checks.hpp"
 #include "routing/qubo.hpp"
 #include "samplers/report.hpp"
 #include "solvers/annealers.hpp"
@@ -21,10 +22,10 @@ struct SolveFlags {
 };
 
 void run_solve(const SolveFlags& flags) {
-  const RoutingProblem problem = RoutingProblem::load(flags.instance);
-  auto solver = make_solver(flags.solver, flags.options);
+  auto solver = make_solver(flags.solver, flags.options);  // checks the solver's options
   if (!flags.samples_file.empty() && !is_annealer(flags.solver))
     fail_input("--samples", "solver \"" + flags.solver + "\" returns no samples (only the annealers do)");
+  const RoutingProblem problem = RoutingProblem::load(flags.instance);
   const auto started = std::chrono::steady_clock::now();
   SolveOutcome outcome = solver->solve(problem, flags.seed);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
@@ -57,9 +58,11 @@ void add_solve_command(CLI::App& app) {
   cmd->add_option("instance", flags->instance, "instance file (agvroute-problem/1 JSON)")->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--solver", flags->solver, "solver name")->capture_default_str();
-  cmd->add_option("--seed", flags->seed, "seed for stochastic solvers")->capture_default_str();
+  cmd->add_option("--seed", flags->seed, "seed for stochastic solvers (0 to 2^64 - 1)")->capture_default_str()
+      ->check(seed_number());
   cmd->add_option("--samples", flags->samples_file,
-                  "annealers: write every read as a SampleSet (JSON, Ocean's to_serializable() shape)");
+                  "annealers: write every read as a SampleSet (JSON, Ocean's to_serializable() shape)")
+      ->check(output_file());
   add_solver_options(*cmd, flags->options);
   cmd->callback([flags] { run_solve(*flags); });
 }

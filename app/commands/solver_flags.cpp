@@ -1,26 +1,34 @@
+#include <fmt/format.h>
+
 #include "commands.hpp"
+#include "commands/flag_checks.hpp"
 
 namespace agvroute::cli {
 
 void add_solver_options(CLI::App& command, SolverOptions& o) {
-  command.add_option("--time-limit", o.time_limit_s, "exact: time limit per period (s)")->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  command.add_option("--reads", o.reads, "annealers: reads (num_reads) per problem")->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  command.add_option("--threads", o.threads, "annealers: threads; results do not depend on it")->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  command.add_option("--reversal-distance", o.reversal_distance, "reverse annealing: r, s goes 1 -> 1-r -> 1")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  command.add_option("--pause-us", o.pause_us, "reverse annealing: pause at s = 1-r (microseconds)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
-  command.add_option("--sweeps-per-us", o.sweeps_per_us, "sqa: Monte-Carlo sweeps per schedule microsecond (0 = default)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
-  command.add_option("--temperature-mk", o.temperature_mk, "sqa: physical temperature (mK)")->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  command.add_option("--trotter", o.trotter_slices, "sqa: Trotter slices P (0 = default)")->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  command.add_option("--sweeps", o.sweeps, "sa, sa-onehot: sweeps per read (0 = default)")->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  command.add_option("--time-limit", o.time_limit_s, fmt::format("exact: time limit per period (s, at most {:g})", kMaxTimeLimitS))
+      ->capture_default_str()->check(finite_number(0, kMaxTimeLimitS, true));
+  command.add_option("--reads", o.reads, fmt::format("annealers: reads (num_reads) per problem, 1 to {}", kMaxReads))
+      ->capture_default_str()->check(whole_number(1, kMaxReads));
+  command.add_option("--threads", o.threads,
+                     fmt::format("annealers: threads, 1 to {}; results do not depend on it", kMaxThreads))
+      ->capture_default_str()->check(whole_number(1, kMaxThreads));
+  command.add_option("--reversal-distance", o.reversal_distance, "reverse annealing: r in [0, 1], s goes 1 -> 1-r -> 1")
+      ->capture_default_str()->check(finite_number(0, 1));
+  command.add_option("--pause-us", o.pause_us,
+                     fmt::format("reverse annealing: pause at s = 1-r (microseconds, 0 to {:g})", kMaxAnnealUs))
+      ->capture_default_str()->check(finite_number(0, kMaxAnnealUs));
+  command.add_option("--sweeps-per-us", o.sweeps_per_us,
+                     fmt::format("sqa: Monte-Carlo sweeps per schedule microsecond (0 = default, at most {:g}; "
+                                 "at most {} sweeps per read in all)",
+                                 kMaxSweepsPerUs, kMaxSweeps))
+      ->capture_default_str()->check(finite_number(0, kMaxSweepsPerUs));
+  command.add_option("--temperature-mk", o.temperature_mk, "sqa: physical temperature (mK, at most 1000)")
+      ->capture_default_str()->check(finite_number(0, 1000, true));
+  command.add_option("--trotter", o.trotter_slices, fmt::format("sqa: Trotter slices P (0 = default, at most {})", kMaxTrotter))
+      ->capture_default_str()->check(whole_number(0, kMaxTrotter));
+  command.add_option("--sweeps", o.sweeps, fmt::format("sa, sa-onehot: sweeps per read (0 = default, at most {})", kMaxSweeps))
+      ->capture_default_str()->check(whole_number(0, kMaxSweeps));
   command.add_option("--anneal-schedule", o.anneal_schedule,
                      "annealers: schedule as JSON [[t_us, s], ...] (default: [[0,0],[20,1]] forward, the paper's reverse)");
   command.add_option("--submission", o.submission,

@@ -13,13 +13,42 @@ namespace agvroute {
 
 using nlohmann::json;
 
-json dwave_params(const RoutingProblem& problem, const DWaveParamsOptions& options) {
+namespace {
+// Whole nanoseconds: the QPU takes times in microseconds, and 13.3 - 10 is not exact in binary.
+double microseconds(double t) { return std::round(t * 1000) / 1000; }
+double total_of(const DWaveParamsOptions& options) {
+  return options.total_us > 0 ? options.total_us : (options.mode == "reverse" ? 13.3 : 20.0);
+}
+}  // namespace
+
+void check_dwave_params_options(const DWaveParamsOptions& options) {
   const bool reverse = options.mode == "reverse";
   if (!reverse && options.mode != "forward")
     fail_input("--mode", "must be reverse or forward, got \"" + options.mode + "\"");
-  if (options.reads < 1) fail_input("--reads", "must be at least 1");
-  const double total = options.total_us > 0 ? options.total_us : (reverse ? 13.3 : 20.0);
-  if (!std::isfinite(total)) fail_input("--anneal-us", "must be a finite number of microseconds");
+  if (options.reads < 1 || options.reads > kMaxDWaveReads)
+    fail_input("--reads", fmt::format("must be from 1 to {} (D-Wave's num_reads), got {}", kMaxDWaveReads, options.reads));
+  const double total = total_of(options);
+  if (!std::isfinite(total) || !(total > 0) || total > kMaxDWaveAnnealUs)
+    fail_input("--anneal-us", fmt::format("must be a finite number of microseconds > 0 and <= {:g}, got {:g}",
+                                          kMaxDWaveAnnealUs, total));
+  if (!reverse) return;
+  const double r = options.reversal_distance;
+  if (!(r > 0 && r < 1)) fail_input("--reversal-distance", fmt::format("must lie strictly between 0 and 1, got {:g}", r));
+  if (!(options.pause_us >= 0) || !std::isfinite(options.pause_us))
+    fail_input("--pause-us", fmt::format("must be a finite number >= 0, got {:g}", options.pause_us));
+  if (options.pause_us > 0 && options.pause_us < 0.001)
+    fail_input("--pause-us", fmt::format("must be 0 (no pause) or at least 0.001 us (1 ns), got {:g}", options.pause_us));
+  // Each ramp must last at least a nanosecond, or the schedule would repeat a time.
+  if (!(microseconds((total - options.pause_us) / 2) >= 0.001))
+    fail_input("--anneal-us", fmt::format("the total anneal ({:g} us) must be longer than the pause ({:g} us) by at "
+                                          "least 2 ns (one ramp down, one up)",
+                                          total, options.pause_us));
+}
+
+json dwave_params(const RoutingProblem& problem, const DWaveParamsOptions& options) {
+  check_dwave_params_options(options);
+  const bool reverse = options.mode == "reverse";
+  const double total = total_of(options);
 
   const Qubo qubo = build_qubo(problem);
   const std::vector<std::string> labels = variable_labels(problem);
@@ -31,17 +60,12 @@ json dwave_params(const RoutingProblem& problem, const DWaveParamsOptions& optio
   json doc = {{"format", "agvroute-dwave-params/1"}, {"mode", options.mode}};
   if (reverse) {
     const double r = options.reversal_distance;
-    if (!(r > 0 && r < 1)) fail_input("--reversal-distance", fmt::format("must lie strictly between 0 and 1, got {}", r));
-    if (!(options.pause_us >= 0)) fail_input("--pause-us", "must be >= 0");
-    if (!(total > options.pause_us))
-      fail_input("--anneal-us", fmt::format("the total anneal ({} us) must be longer than the pause ({} us)", total,
-                                            options.pause_us));
-    // Whole nanoseconds: the QPU takes times in microseconds, and 13.3 - 10 is not exact in binary.
-    auto microseconds = [](double t) { return std::round(t * 1000) / 1000; };
     const double ramp = microseconds((total - options.pause_us) / 2);
-    params["anneal_schedule"] = json::array({json::array({0.0, 1.0}), json::array({ramp, 1 - r}),
-                                             json::array({microseconds(ramp + options.pause_us), 1 - r}),
-                                             json::array({total, 1.0})});
+    // No pause: down and straight back up (a pause of 0 would repeat the time t1).
+    json schedule = json::array({json::array({0.0, 1.0}), json::array({ramp, 1 - r})});
+    if (options.pause_us > 0) schedule.push_back(json::array({microseconds(ramp + options.pause_us), 1 - r}));
+    schedule.push_back(json::array({total, 1.0}));
+    params["anneal_schedule"] = schedule;
     const auto x = to_variables(problem, greedy_plan(problem));
     json state = json::object();
     for (int v = 0; v < problem.num_vars(); ++v) state[labels[v]] = static_cast<int>(x[v]);

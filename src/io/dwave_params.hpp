@@ -31,6 +31,12 @@ struct DWaveParamsOptions {
   int reads = 1000;
 };
 
+inline constexpr int kMaxDWaveReads = 10'000;       // D-Wave's num_reads range: 1..10000
+inline constexpr double kMaxDWaveAnnealUs = 2000;   // Advantage's longest anneal (us)
+
+// Throws InputError naming the flag (--mode, --reversal-distance, --pause-us, --anneal-us,
+// --reads) when an option breaks D-Wave's rules; dwave_params calls it first.
+void check_dwave_params_options(const DWaveParamsOptions& options);
 // Throws InputError naming the flag (--mode, --reversal-distance, --pause-us, --anneal-us,
 // --reads) when an option breaks D-Wave's rules.
 nlohmann::json dwave_params(const RoutingProblem& problem, const DWaveParamsOptions& options);

@@ -103,6 +103,17 @@ RoutingProblem RoutingProblem::from_json(const nlohmann::json& doc, const std::s
     problem.routes.push_back(std::move(group));
   }
   problem.finalize();
+  // Route 0 of every AGV is staying put, and the all-stay plan must be collision-free: it is
+  // the fallback every solver (and greedy's termination) relies on.
+  for (int i = 0; i < problem.num_agvs(); ++i)
+    for (const auto& c : problem.conflicts[problem.group_begin[i]]) {
+      const int k = problem.agv_of[c.var];
+      if (c.var == problem.group_begin[k])
+        fail_input(fmt::format("{}: agvs[{}].routes[0]", source, std::max(i, k)),
+                   fmt::format("the stay-put route shares a claim with agvs[{}].routes[0]; the stay-put routes of "
+                               "all AGVs must be collision-free together",
+                               std::min(i, k)));
+    }
   return problem;
 }
 

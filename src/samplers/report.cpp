@@ -1,7 +1,11 @@
 #include "samplers/report.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <fmt/format.h>
 
+#include "routing/qubo.hpp"
 #include "util/errors.hpp"
 
 namespace agvroute {
@@ -18,6 +22,32 @@ bool sample_is_feasible(const RoutingProblem& problem, const std::vector<std::ui
   return is_valid_assignment(problem, assignment) && is_feasible(problem, assignment);
 }
 }  // namespace
+
+EnergyCheck recompute_energies(const RoutingProblem& problem, SampleSet& set) {
+  const Qubo qubo = build_qubo(problem);
+  EnergyCheck check;
+  check.offset = qubo.offset;
+  std::vector<double> recomputed(set.num_rows());
+  auto same = [](double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b)); };
+  bool all_without_offset = set.num_rows() > 0 && qubo.offset != 0;
+  for (int r = 0; r < set.num_rows(); ++r) {
+    recomputed[r] = qubo.energy(set.sample(r));
+    if (!same(set.energies[r], recomputed[r] - qubo.offset)) all_without_offset = false;
+  }
+  check.offset_omitted = all_without_offset;
+  for (int r = 0; r < set.num_rows(); ++r) {
+    const double claimed = check.offset_omitted ? set.energies[r] + qubo.offset : set.energies[r];
+    if (!same(claimed, recomputed[r])) {
+      if (check.disagreeing_rows++ == 0) {
+        check.first_row = r;
+        check.first_claimed = set.energies[r];
+        check.first_recomputed = recomputed[r];
+      }
+    }
+  }
+  set.energies = std::move(recomputed);
+  return check;
+}
 
 double feasible_share(const RoutingProblem& problem, const SampleSet& set) {
   std::int64_t feasible = 0;

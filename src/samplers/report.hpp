@@ -20,6 +20,19 @@ namespace agvroute {
 
 // InputError "where: ..." when the set's variables do not match the problem's.
 void check_matches(const RoutingProblem& problem, const SampleSet& set, const std::string& where);
+// What recompute_energies found: the energies a file claims against the instance's QUBO.
+struct EnergyCheck {
+  int disagreeing_rows = 0;     // rows whose claimed energy is not the instance's (offset aside)
+  bool offset_omitted = false;  // every claimed energy is the instance's minus the QUBO offset,
+                                // as sample_qubo(Q, ...) on our dwave-params Q returns them
+  double offset = 0;            // the QUBO's offset
+  int first_row = -1;           // the first disagreeing row, its claimed and recomputed energy
+  double first_claimed = 0, first_recomputed = 0;
+};
+// Replaces every row's energy with the one the instance's QUBO gives its sample (offset
+// included), so that nothing downstream trusts the file; says what disagreed.
+EnergyCheck recompute_energies(const RoutingProblem& problem, SampleSet& set);
+
 // Reads in the set whose sample is one route per AGV and collision-free.
 double feasible_share(const RoutingProblem& problem, const SampleSet& set);
 nlohmann::json sample_report(const RoutingProblem& problem, const SampleSet& set, double e_min,

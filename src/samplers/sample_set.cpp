@@ -1,6 +1,7 @@
 #include "samplers/sample_set.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 
@@ -117,14 +118,23 @@ std::vector<double> read_array(const json& doc, const std::string& where, const 
 }
 
 int read_count(const json& doc, const std::string& key, const std::string& where) {
-  if (!doc.contains(key) || !doc[key].is_number_integer() || doc[key].get<long long>() < 0)
-    fail_input(where, key + ": expected a non-negative integer");
+  if (!doc.contains(key) || !doc[key].is_number_integer() || doc[key].get<long long>() < 0 ||
+      (doc[key].is_number_unsigned() && doc[key].get<unsigned long long>() > 2147483647ULL) ||
+      doc[key].get<long long>() > 2147483647LL)
+    fail_input(where, key + ": expected a whole number from 0 to 2147483647");
   return doc[key].get<int>();
 }
 
 }  // namespace
 
-SampleSet sample_set_from_serializable(const json& doc, const std::string& source) {
+namespace {
+
+// More variables or rows than this is not a period problem's SampleSet (and would only
+// exhaust memory before the sizes are found not to match).
+constexpr long long kMaxVariables = 10'000'000;
+constexpr long long kMaxCells = 200'000'000;  // rows x variables
+
+SampleSet read_sample_set(const json& doc, const std::string& source, const std::vector<std::string>& known_labels) {
   if (!doc.is_object()) fail_input(source, "expected a SampleSet object (dimod to_serializable())");
   if (doc.value("type", "") != "SampleSet") fail_input(source, "type: expected \"SampleSet\"");
   const std::string version = doc.contains("version") && doc["version"].is_object()
@@ -134,50 +144,74 @@ SampleSet sample_set_from_serializable(const json& doc, const std::string& sourc
     fail_input(source, "version.sampleset_schema: expected 3.x (dimod >= 0.9), got \"" + version + "\"");
   const int n = read_count(doc, "num_variables", source);
   const int rows = read_count(doc, "num_rows", source);
+  if (n > kMaxVariables) fail_input(source, fmt::format("num_variables: {} is more than the limit of {}", n, kMaxVariables));
+  if (static_cast<long long>(n) * rows > kMaxCells)
+    fail_input(source, fmt::format("num_rows: {} rows of {} variables is more than the limit of {} values", rows, n,
+                                   kMaxCells));
   const std::string vartype = doc.value("variable_type", "");
   if (vartype != "BINARY" && vartype != "SPIN")
     fail_input(source, "variable_type: expected \"BINARY\" or \"SPIN\", got \"" + vartype + "\"");
   if (!doc.contains("sample_data")) fail_input(source, "sample_data: missing");
 
-  // Column order: variable_labels must be the integers 0..n-1 in some order.
+  // Column order: variable_labels are the integers 0..n-1, or (given the instance's labels)
+  // its q_<agv>_<route> labels, each once in any order.
   std::vector<int> column_var(n);
   std::iota(column_var.begin(), column_var.end(), 0);
   if (doc.contains("variable_labels")) {
     const json& labels = doc["variable_labels"];
-    if (!labels.is_array() || static_cast<int>(labels.size()) != n)
+    if (!labels.is_array() || static_cast<long long>(labels.size()) != n)
       fail_input(source, fmt::format("variable_labels: expected a list of {} labels", n));
+    std::map<std::string, int> var_of_label;
+    for (int v = 0; v < static_cast<int>(known_labels.size()); ++v) var_of_label.emplace(known_labels[v], v);
     std::vector<bool> seen(n, false);
     for (int c = 0; c < n; ++c) {
-      if (!labels[c].is_number_integer() || labels[c].get<long long>() < 0 || labels[c].get<long long>() >= n ||
-          seen[labels[c].get<int>()])
-        fail_input(source, fmt::format("variable_labels[{}]: expected the variable numbers 0..{} each once, got {}",
-                                       c, n - 1, labels[c].dump()));
-      column_var[c] = labels[c].get<int>();
-      seen[column_var[c]] = true;
+      const json& label = labels[c];
+      int var = -1;
+      if (label.is_number_integer()) {
+        const long long value = label.get<long long>();
+        if (value >= 0 && value < n) var = static_cast<int>(value);
+      } else if (label.is_string()) {
+        if (known_labels.empty())
+          fail_input(source, fmt::format("variable_labels[{}]: {} is a name; only the integers 0..{} can be read "
+                                         "without the instance",
+                                         c, label.dump(), n - 1));
+        auto it = var_of_label.find(label.get<std::string>());
+        if (it != var_of_label.end() && it->second < n) var = it->second;
+      }
+      if (var < 0 || seen[var])
+        fail_input(source, fmt::format("variable_labels[{}]: expected each of the variable numbers 0..{}{} once, got {}{}",
+                                       c, n - 1, known_labels.empty() ? "" : " or the instance's labels q_<agv>_<route>",
+                                       label.dump(), var >= 0 ? " again" : ""));
+      column_var[c] = var;
+      seen[var] = true;
     }
   }
 
   SampleSet set;
   set.num_variables = n;
-  set.samples.assign(static_cast<std::size_t>(rows) * n, 0);
   const bool packed = doc.value("sample_packed", true);
   if (packed) {
     const std::size_t words = (static_cast<std::size_t>(n) + 31) / 32;
     const std::vector<double> data = read_array(doc["sample_data"], source, "sample_data", rows * words);
+    set.samples.assign(static_cast<std::size_t>(rows) * n, 0);
     for (int r = 0; r < rows; ++r)
       for (int c = 0; c < n; ++c) {
-        const auto word = static_cast<std::uint32_t>(data[r * words + c / 32]);
-        set.samples[static_cast<std::size_t>(r) * n + column_var[c]] = (word >> (c % 32)) & 1u;
+        const double word = data[r * words + c / 32];
+        if (!(word >= 0 && word <= 4294967295.0) || word != std::floor(word))
+          fail_input(source, fmt::format("sample_data row {}: {:g} is not a packed uint32 word", r, word));
+        set.samples[static_cast<std::size_t>(r) * n + column_var[c]] =
+            (static_cast<std::uint32_t>(word) >> (c % 32)) & 1u;
       }
   } else {
     const std::vector<double> data =
         read_array(doc["sample_data"], source, "sample_data", static_cast<std::size_t>(rows) * n);
+    set.samples.assign(static_cast<std::size_t>(rows) * n, 0);
     for (int r = 0; r < rows; ++r)
       for (int c = 0; c < n; ++c) {
         const double value = data[static_cast<std::size_t>(r) * n + c];
         const bool ok = vartype == "BINARY" ? (value == 0 || value == 1) : (value == -1 || value == 1);
         if (!ok)
-          fail_input(source, fmt::format("sample_data row {} variable {}: {} is not a {} value", r, column_var[c],
+          fail_input(source, fmt::format("sample_data row {} variable {}: {:g} is not a {} value", r, column_var[c],
                                          value, vartype == "BINARY" ? "0/1" : "-1/+1"));
         set.samples[static_cast<std::size_t>(r) * n + column_var[c]] = value > 0 ? 1 : 0;
       }
@@ -186,10 +220,13 @@ SampleSet sample_set_from_serializable(const json& doc, const std::string& sourc
   const json& vectors = doc["vectors"];
   if (!vectors.contains("energy")) fail_input(source, "vectors.energy: missing");
   set.energies = read_array(vectors["energy"], source, "vectors.energy", rows);
+  for (int r = 0; r < rows; ++r)
+    if (!std::isfinite(set.energies[r]))
+      fail_input(source, fmt::format("vectors.energy[{}]: not a finite number", r));
   if (vectors.contains("num_occurrences")) {
     for (double c : read_array(vectors["num_occurrences"], source, "vectors.num_occurrences", rows)) {
-      if (c < 0 || c != static_cast<double>(static_cast<std::int64_t>(c)))
-        fail_input(source, "vectors.num_occurrences: expected non-negative integers");
+      if (!(c >= 0 && c <= 9.0e15) || c != std::floor(c))
+        fail_input(source, fmt::format("vectors.num_occurrences: expected whole numbers from 0 to 9e15, got {:g}", c));
       set.num_occurrences.push_back(static_cast<std::int64_t>(c));
     }
   } else {
@@ -212,8 +249,22 @@ SampleSet sample_set_from_serializable(const json& doc, const std::string& sourc
   return set;
 }
 
-SampleSet load_sample_set(const std::filesystem::path& path) {
-  return sample_set_from_serializable(read_json_file(path), path.string());
+}  // namespace
+
+SampleSet sample_set_from_serializable(const json& doc, const std::string& source,
+                                       const std::vector<std::string>& labels) {
+  try {
+    return read_sample_set(doc, source, labels);
+  } catch (const json::exception& e) {
+    // A member of the wrong type ("type": 3, "sample_packed": "yes", ...).
+    const std::string text = e.what();
+    const auto cut = text.find("] ");
+    fail_input(source, "a member has the wrong type (" + (cut == std::string::npos ? text : text.substr(cut + 2)) + ")");
+  }
+}
+
+SampleSet load_sample_set(const std::filesystem::path& path, const std::vector<std::string>& labels) {
+  return sample_set_from_serializable(read_json_file(path), path.string(), labels);
 }
 
 void save_sample_set(const std::filesystem::path& path, const SampleSet& set) {

@@ -22,7 +22,8 @@
 //    "info": {"sampler": "sqa", "timing": {"qpu_anneal_time_per_sample": 20.0, ...}, ...}}
 // We write unpacked samples; on reading we also accept dimod's packed form (sample_packed
 // true: uint32 words, bit j of word w = variable 32 w + j), SPIN samples (-1/+1, mapped to
-// 0/1) and integer variable labels in any order (a permutation of 0..n-1).
+// 0/1) and integer variable labels in any order (a permutation of 0..n-1), or, given the
+// instance's labels, q_<agv>_<route> labels in any order.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -61,8 +62,12 @@ struct SampleSet {
 
 nlohmann::json to_serializable(const SampleSet& set);
 // `source` names the file in errors: "samples.json: vectors.energy: expected 12 values, got 11".
-SampleSet sample_set_from_serializable(const nlohmann::json& doc, const std::string& source);
-SampleSet load_sample_set(const std::filesystem::path& path);
+// `labels`, when given, are the names of the variables in order (the instance's
+// q_<agv>_<route>, io/qubo_formats.hpp): variable_labels may then be these names, in any
+// order, as dimod returns them for our bqm-json export. Without them only integer labels are read.
+SampleSet sample_set_from_serializable(const nlohmann::json& doc, const std::string& source,
+                                       const std::vector<std::string>& labels = {});
+SampleSet load_sample_set(const std::filesystem::path& path, const std::vector<std::string>& labels = {});
 void save_sample_set(const std::filesystem::path& path, const SampleSet& set);  // atomic
 
 }  // namespace agvroute

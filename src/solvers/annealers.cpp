@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "routing/qubo.hpp"
 #include "samplers/components.hpp"
 #include "samplers/onehot.hpp"
@@ -20,6 +22,8 @@ constexpr int kSaSweeps = 1000;
 constexpr int kOnehotSweeps = 100;
 constexpr double kSqaSweepsPerUs = 5;
 constexpr int kSqaTrotterSlices = 16;
+// More sweeps than this per read would only make a period run for hours.
+constexpr int kMaxSweepsPerRead = 1'000'000;
 
 const std::vector<std::string>& names() {
   static const std::vector<std::string> list = {"sa", "sa-reverse", "sa-onehot", "sa-onehot-reverse",
@@ -162,9 +166,37 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
   return run;
 }
 
+void check_annealer_options(const std::string& name, const SolverOptions& options,
+                            const AnnealerSubmission& submission) {
+  if (!is_annealer(name)) fail_input("--solver", "\"" + name + "\" is not an annealing sampler");
+  if (options.reads < 1) fail_input("--reads", "must be at least 1");
+  if (options.threads < 1) fail_input("--threads", "must be at least 1");
+  const bool reverse = is_reverse_annealer(name);
+  if (submission.by_components && !options.reinitialize_state)
+    fail_input("--no-reinitialize-state", "chained reads need the whole problem, not one per component");
+  AnnealSchedule schedule = reverse ? AnnealSchedule::reverse(options.reversal_distance, options.pause_us)
+                                    : AnnealSchedule::forward();
+  std::string where = reverse ? "--reversal-distance/--pause-us" : "--anneal-schedule";
+  if (!options.anneal_schedule.empty()) {
+    const auto doc = nlohmann::json::parse(options.anneal_schedule, nullptr, false);
+    if (doc.is_discarded()) fail_input("--anneal-schedule", "not valid JSON: " + options.anneal_schedule);
+    schedule = AnnealSchedule::from_json(doc, "--anneal-schedule");
+    where = "--anneal-schedule";
+  }
+  schedule.validate(reverse ? ScheduleKind::reverse : ScheduleKind::forward, where);
+  if (name.starts_with("sqa")) {
+    const double per_us = options.sweeps_per_us > 0 ? options.sweeps_per_us : kSqaSweepsPerUs;
+    const double sweeps = schedule.total_us() * per_us;
+    if (!(sweeps <= kMaxSweepsPerRead))
+      fail_input(options.sweeps_per_us > 0 ? "--sweeps-per-us" : "--anneal-schedule",
+                 fmt::format("{:g} sweeps per read ({:g} us x {:g} sweeps/us) is more than the limit of {}",
+                             sweeps, schedule.total_us(), per_us, kMaxSweepsPerRead));
+  }
+}
+
 std::unique_ptr<Solver> make_annealer(const std::string& name, const SolverOptions& options,
                                       const AnnealerSubmission& submission) {
-  if (!is_annealer(name)) fail_input("--solver", "\"" + name + "\" is not an annealing sampler");
+  check_annealer_options(name, options, submission);
   return std::make_unique<AnnealingSolver>(name, options, submission);
 }
 

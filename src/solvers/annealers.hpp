@@ -56,6 +56,10 @@ bool is_annealer(const std::string& name);
 bool is_reverse_annealer(const std::string& name);
 // `options.reads`, threads, reversal_distance, pause_us, sweeps, sweeps_per_us, trotter_slices,
 // temperature_mk, reinitialize_state and anneal_schedule are used; InputError on bad ones.
+// InputError naming the flag when `options` cannot run `name` (bad schedule, too many
+// sweeps, chained reads by components, ...): checked when the solver is made, before any work.
+void check_annealer_options(const std::string& name, const SolverOptions& options,
+                            const AnnealerSubmission& submission);
 AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem, const SolverOptions& options,
                          std::uint64_t seed, const AnnealerSubmission& submission);
 inline AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem, const SolverOptions& options,

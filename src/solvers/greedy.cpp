@@ -32,18 +32,20 @@ Assignment greedy_plan(const RoutingProblem& problem, GreedyTieBreak tie_break) 
     }
     return count;
   };
+  auto left = [&](int i) { return static_cast<int>(order[i].size()) - 1 - place[i]; };
   while (true) {
+    // A pair that both stay put cannot be resolved (the instance breaks the all-stay rule);
+    // it is skipped, so the plan stays valid and the caller sees that it is infeasible.
     int first = -1, second = -1;
     for (int i = 0; i < n && first < 0; ++i)
       for (const auto& c : problem.conflicts[var_of(i, plan[i])]) {
         const int k = problem.agv_of[c.var];
-        if (var_of(k, plan[k]) == c.var && (second < 0 || k < second)) {
+        if (var_of(k, plan[k]) == c.var && (left(i) > 0 || left(k) > 0) && (second < 0 || k < second)) {
           first = i;
           second = k;
         }
       }
     if (first < 0) return plan;
-    auto left = [&](int i) { return static_cast<int>(order[i].size()) - 1 - place[i]; };
     auto impact = [&](int i) { return left(i) == 0 ? n + 1 : conflicts_with(i, order[i][place[i] + 1]); };
     const int impact_first = impact(first), impact_second = impact(second);
     int yields;

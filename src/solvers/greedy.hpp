@@ -12,7 +12,9 @@
 //    give way, and so the AGV that is short of options keeps moving); then the higher index.
 // Every step moves one AGV one place down its order, so it ends within sum_i M_i steps, and
 // it always ends feasible: staying put only conflicts with routes entering the AGV's node,
-// and those can always move on.
+// and those can always move on. On an instance whose all-stay plan itself collides (which
+// RoutingProblem::from_json refuses) a pair that both stay put is left as it is: the plan
+// returned is still one valid route per AGV, and is_feasible() tells the caller it collides.
 #include "routing/problem.hpp"
 
 namespace agvroute {

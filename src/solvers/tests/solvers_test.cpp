@@ -29,6 +29,26 @@ TEST(Greedy, AlwaysEndsFeasible) {
   }
 }
 
+TEST(Greedy, CollidingStayPutRoutesGiveAValidInfeasiblePlan) {
+  // Both AGVs' stay-put routes claim resource 5 at step 1: no plan is collision-free. Greedy
+  // must still return one route per AGV within its group (it used to read past the end of
+  // the route order) and leave the verdict to is_feasible().
+  for (const GreedyTieBreak tie : {GreedyTieBreak::more_routes_left_yields, GreedyTieBreak::higher_index_yields}) {
+    RoutingProblem p;
+    p.horizon = 1;
+    p.agv_ids = {0, 1, 2};
+    p.routes = {{{{5}, 3, {5}}},
+                {{{5}, 3, {5}}, {{4, 5}, 1, {5}}},
+                {{{9}, 2, {9}}, {{9, 8}, 1, {8}}}};
+    p.finalize();
+    const Assignment plan = greedy_plan(p, tie);
+    ASSERT_TRUE(is_valid_assignment(p, plan));
+    EXPECT_FALSE(is_feasible(p, plan));
+    EXPECT_EQ(count_conflicts(p, plan), 1);  // only the two stay-put routes collide
+    EXPECT_EQ(plan, (Assignment{0, 0, 1}));  // the free AGV still moves
+  }
+}
+
 TEST(Greedy, MovesTheAgvWithTheSmallerImpact) {
   // Two AGVs both want the shared resource 10 in step 1. AGV 0's next route is free, AGV 1's
   // next route would hit AGV 0's current one again: AGV 0 has the smaller impact and yields.
