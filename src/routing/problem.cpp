@@ -118,7 +118,15 @@ RoutingProblem RoutingProblem::from_json(const nlohmann::json& doc, const std::s
 }
 
 RoutingProblem RoutingProblem::load(const std::string& path) {
-  return from_json(read_json_file(path), path);
+  const nlohmann::json doc = read_json_file(path);
+  try {
+    return from_json(doc, path);
+  } catch (const nlohmann::json::exception& e) {
+    // A member of the wrong type that from_json did not check itself ("id": "one", ...).
+    const std::string text = e.what();
+    const auto cut = text.find("] ");
+    fail_input(path, "a member has the wrong type (" + (cut == std::string::npos ? text : text.substr(cut + 2)) + ")");
+  }
 }
 
 double objective(const RoutingProblem& problem, const Assignment& assignment) {
