@@ -17,6 +17,13 @@ endif()
 
 option(AGVROUTE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AGVROUTE_BUILD_BENCH "Build the Google Benchmark targets" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer, stopping at the first report (.ci/run builds
+# the agvroute binary so in build-asan and runs the bad-input corpus through it).
+option(AGVROUTE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(AGVROUTE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)

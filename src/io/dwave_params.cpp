@@ -17,7 +17,7 @@ namespace {
 // Whole nanoseconds: the QPU takes times in microseconds, and 13.3 - 10 is not exact in binary.
 double microseconds(double t) { return std::round(t * 1000) / 1000; }
 double total_of(const DWaveParamsOptions& options) {
-  return options.total_us > 0 ? options.total_us : (options.mode == "reverse" ? 13.3 : 20.0);
+  return options.total_us != 0 ? options.total_us : (options.mode == "reverse" ? 13.3 : 20.0);  // NaN stays NaN
 }
 }  // namespace
 

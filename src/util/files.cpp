@@ -54,7 +54,8 @@ void check_writable_ancestor(const fs::path& shown, fs::path dir) {
         fail_input(shown.string(), "cannot write: " + dir.string() + ": " + errno_text(errno));
       return;
     }
-    if (errno != ENOENT) fail_input(shown.string(), "cannot write: " + dir.string() + ": " + errno_text(errno));
+    if (errno != ENOENT && errno != ENOTDIR)
+      fail_input(shown.string(), "cannot write: " + dir.string() + ": " + errno_text(errno));
     if (!dir.has_parent_path() || dir.parent_path() == dir) return;
     dir = dir.parent_path();
   }

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -223,5 +224,32 @@ TEST(IoDwave, ForwardAnnealAndBadOptions) {
   EXPECT_EQ(error(o).rfind("--mode: ", 0), 0u);
   o = {};
   o.reads = 0;
-  EXPECT_EQ(error(o), "--reads: must be at least 1");
+  EXPECT_EQ(error(o), "--reads: must be from 1 to 10000 (D-Wave's num_reads), got 0");
+  o = {};
+  o.reads = 10001;
+  EXPECT_EQ(error(o).rfind("--reads: ", 0), 0u);
+  o = {};
+  o.total_us = 2001;  // longer than any D-Wave anneal
+  EXPECT_EQ(error(o).rfind("--anneal-us: ", 0), 0u);
+  o = {};
+  o.total_us = std::nan("");
+  EXPECT_EQ(error(o).rfind("--anneal-us: ", 0), 0u);
+  o = {};
+  o.pause_us = 13.2995;  // ramps of half a nanosecond would round to a repeated time
+  EXPECT_EQ(error(o).rfind("--anneal-us: ", 0), 0u);
+  o = {};
+  o.pause_us = 0.0004;
+  EXPECT_EQ(error(o).rfind("--pause-us: ", 0), 0u);
+  // The checks run before any work: check_dwave_params_options throws the same.
+  EXPECT_EQ(input_error_of([&] { check_dwave_params_options(o); }).rfind("--pause-us: ", 0), 0u);
+}
+
+TEST(IoDwave, NoPauseGivesThreePointsWithTimesStrictlyIncreasing) {
+  DWaveParamsOptions o;
+  o.pause_us = 0;
+  const json schedule = dwave_params(small_instance(), o)["params"]["anneal_schedule"];
+  ASSERT_EQ(schedule.size(), 3u);  // down and straight back up: D-Wave refuses a repeated time
+  for (std::size_t k = 1; k < schedule.size(); ++k) EXPECT_GT(schedule[k][0].get<double>(), schedule[k - 1][0].get<double>());
+  EXPECT_DOUBLE_EQ(schedule[1][0].get<double>(), 6.65);
+  EXPECT_DOUBLE_EQ(schedule[2][0].get<double>(), 13.3);
 }

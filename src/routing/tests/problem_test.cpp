@@ -195,3 +195,16 @@ TEST(Qubo, EnergyMatchesTheFormulaTermByTerm) {
     EXPECT_NEAR(qubo.energy(x), expected, 1e-9);
   }
 }
+
+TEST(RoutingProblemFile, CollidingStayPutRoutesAreRefused) {
+  // Both AGVs stay on resource 4: the all-stay plan, every solver's fallback, would collide.
+  const auto doc = nlohmann::json::parse(R"({"format": "agvroute-problem/1", "horizon": 1, "agvs": [
+      {"id": 0, "routes": [{"nodes": [4], "cost": 1, "claims": [[4, 1]]}]},
+      {"id": 1, "routes": [{"nodes": [4], "cost": 1, "claims": [[4, 1]]}, {"nodes": [4, 5], "cost": 0, "claims": [[5, 1]]}]}]})");
+  try {
+    RoutingProblem::from_json(doc, "p.json");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("p.json: agvs[1].routes[0]: ", 0), 0u) << e.what();
+  }
+}

@@ -146,3 +146,34 @@ TEST(Registry, UnknownSolverIsAnInputError) {
   EXPECT_THROW(make_solver("no-such-solver", {}), InputError);
   for (const auto& name : {"greedy", "exact"}) EXPECT_EQ(make_solver(name, {})->name(), name);
 }
+
+TEST(Registry, AnnealerOptionsAreCheckedWhenTheSolverIsMade) {
+  // Before any problem is seen (simulate writes --dump-problems files only after this).
+  auto error = [](const std::string& name, const SolverOptions& o) {
+    try {
+      make_solver(name, o);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  SolverOptions o;
+  o.anneal_schedule = "[[0,0],[20,1]]";  // a reverse anneal must start at s = 1
+  EXPECT_EQ(error("sqa-reverse", o).rfind("--anneal-schedule: ", 0), 0u);
+  EXPECT_EQ(error("sa", o), "");
+  o.anneal_schedule = "[[0,1],[2,0.5],[4,1]]";  // a forward anneal must start at s = 0
+  EXPECT_EQ(error("sa", o).rfind("--anneal-schedule: ", 0), 0u);
+  o.anneal_schedule = "not json";
+  EXPECT_EQ(error("sa-onehot", o).rfind("--anneal-schedule: ", 0), 0u);
+  o = {};
+  o.sweeps_per_us = 10'000;
+  o.anneal_schedule = "[[0,0],[1000,1]]";  // 1e7 sweeps per read
+  EXPECT_EQ(error("sqa-forward", o).rfind("--sweeps-per-us: ", 0), 0u);
+  o = {};
+  o.reads = 0;
+  EXPECT_EQ(error("sa", o).rfind("--reads: ", 0), 0u);
+  o = {};
+  o.reinitialize_state = false;  // chained reads, but sqa-reverse samples by components
+  EXPECT_EQ(error("sqa-reverse", o).rfind("--no-reinitialize-state: ", 0), 0u);
+  EXPECT_EQ(error("sa-reverse", o), "");
+}
