@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "commands/flag_checks.hpp"
 #include "control/pibt.hpp"
 #include "control/simulator.hpp"
 #include "util/progress.hpp"
@@ -83,7 +84,8 @@ void add_bench_command(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--agvs", flags->config.agvs, "number of AGVs")->capture_default_str();
   cmd->add_option("--iterations", flags->config.iterations, "number of periods")->capture_default_str();
-  cmd->add_option("--seed", flags->config.seed, "seed for start nodes and tasks")->capture_default_str();
+  cmd->add_option("--seed", flags->config.seed, "seed for start nodes and tasks")->capture_default_str()
+      ->check(seed_number());
   cmd->add_option("--solvers", flags->solvers, "solvers to run (default: exact, greedy, sa-onehot if registered, pibt)")
       ->delimiter(',');
   // 20 reads reach the exact optimum in every default-plant period (docs/samplers.md); the

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "commands/flag_checks.hpp"
 #include "control/simulator.hpp"
 #include "plant/plant.hpp"
 #include "samplers/metrics.hpp"
@@ -139,9 +140,10 @@ void add_bench_quality_command(CLI::App& app) {
   cmd->add_option("--agvs", flags->config.agvs, "number of AGVs")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--iterations", flags->config.iterations, "number of periods recorded")->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", flags->config.seed, "seed of the recorded run (start nodes, tasks)")->capture_default_str();
+  cmd->add_option("--seed", flags->config.seed, "seed of the recorded run (start nodes, tasks)")->capture_default_str()
+      ->check(seed_number());
   cmd->add_option("--solve-seed", flags->solve_seed, "seed of the solvers (period p uses derive_seed(seed, p))")
-      ->capture_default_str();
+      ->capture_default_str()->check(seed_number());
   cmd->add_option("--solvers", flags->solvers, "solvers to run")->delimiter(',')->capture_default_str();
   add_solver_options(*cmd, flags->solver_options);
   cmd->callback([flags] { run_quality_bench(*flags); });

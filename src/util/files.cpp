@@ -145,6 +145,11 @@ nlohmann::json read_json_file(const fs::path& path) {
     }
     fail_input(path.string(), "malformed JSON at line " + std::to_string(line) + ", column " +
                                   std::to_string(column));
+  } catch (const nlohmann::json::exception& e) {
+    // e.g. out_of_range.406, "number overflow parsing '1e400'".
+    const std::string text = e.what();
+    const auto cut = text.find("] ");
+    fail_input(path.string(), cut == std::string::npos ? text : text.substr(cut + 2));
   }
 }
 
