@@ -45,7 +45,7 @@ struct AnnealerSubmission {
   // Post-processing, not emulation: every read gets a one-hot descent (samplers/polish.hpp).
   bool polish = false;
 };
-// sqa-reverse: by components; every other annealer: the whole problem.
+// By components where the registry says so (sqa-reverse), else the whole problem.
 AnnealerSubmission default_submission(const std::string& name);
 // The default, overridden by options.submission and options.postprocess; InputError on a bad one.
 AnnealerSubmission submission_for(const std::string& name, const SolverOptions& options);
@@ -54,22 +54,19 @@ std::string describe(const AnnealerSubmission& submission);  // e.g. "by compone
 std::vector<std::string> annealer_names();
 bool is_annealer(const std::string& name);
 bool is_reverse_annealer(const std::string& name);
-// `options.reads`, threads, reversal_distance, pause_us, sweeps, sweeps_per_us, trotter_slices,
-// temperature_mk, reinitialize_state and anneal_schedule are used; InputError on bad ones.
 // InputError naming the flag when `options` cannot run `name` (bad schedule, too many
-// sweeps, chained reads by components, ...): checked when the solver is made, before any work.
+// sweeps, chained reads by components, ...): make_annealer checks this, before any work.
 void check_annealer_options(const std::string& name, const SolverOptions& options,
                             const AnnealerSubmission& submission);
+// `options.reads`, threads, reversal_distance, pause_us, sweeps, sweeps_per_us, trotter_slices,
+// temperature_mk, reinitialize_state and anneal_schedule are used; InputError on bad ones.
 AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem, const SolverOptions& options,
                          std::uint64_t seed, const AnnealerSubmission& submission);
 inline AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem, const SolverOptions& options,
                                 std::uint64_t seed) {
   return run_annealer(name, problem, options, seed, submission_for(name, options));
 }
-std::unique_ptr<Solver> make_annealer(const std::string& name, const SolverOptions& options,
-                                      const AnnealerSubmission& submission);
-inline std::unique_ptr<Solver> make_annealer(const std::string& name, const SolverOptions& options) {
-  return make_annealer(name, options, submission_for(name, options));
-}
+// The annealer of a registry entry (solvers/solver.hpp), given a period as submission_for says.
+std::unique_ptr<Solver> make_annealer(const SolverInfo& info, const SolverOptions& options);
 
 }  // namespace agvroute
