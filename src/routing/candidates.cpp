@@ -323,6 +323,7 @@ RoutingProblem build_problem(const Plant& plant, const DistanceTable& distances,
         priced_group(plant, distances, agv, options, surcharge, restricted, aware, routes.prefixes()));
   }
   problem.finalize();
+  problem.node_ids = plant.id_table();
   return problem;
 }
 

@@ -146,10 +146,10 @@ nlohmann::json read_json_file(const fs::path& path) {
     fail_input(path.string(), "malformed JSON at line " + std::to_string(line) + ", column " +
                                   std::to_string(column));
   } catch (const nlohmann::json::exception& e) {
-    // e.g. out_of_range.406, "number overflow parsing '1e400'".
-    const std::string text = e.what();
-    const auto cut = text.find("] ");
-    fail_input(path.string(), cut == std::string::npos ? text : text.substr(cut + 2));
+    // A number beyond the range of a double, e.g. 1e400 ("number overflow parsing '1e400'").
+    const std::string what = e.what();
+    const std::size_t cut = what.find("] ");
+    fail_input(path.string(), "malformed JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
   }
 }
 
