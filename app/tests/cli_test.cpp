@@ -142,8 +142,8 @@ TEST_F(Cli, TasksNamingNonStationOrUnknownNodes) {
 }
 
 TEST_F(Cli, HorizonOrCandidatesBelowOne) {
-  expect_input_error("simulate --horizon 0", "--horizon: must be at least 1");
-  expect_input_error("simulate --candidates 0", "--candidates: must be at least 1");
+  expect_input_error("simulate --horizon 0", "--horizon: must be a whole number from 1 to 100, got 0");
+  expect_input_error("simulate --candidates 0", "--candidates: must be a whole number from 1 to 100, got 0");
 }
 
 TEST_F(Cli, UnknownSolverAndBadFlags) {
