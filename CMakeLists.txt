@@ -17,6 +17,13 @@ endif()
 
 option(AGVROUTE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AGVROUTE_BUILD_BENCH "Build the Google Benchmark targets" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer, stopping at the first report (.ci/run builds
+# the agvroute binary so in build-asan and runs the bad-input corpus through it).
+option(AGVROUTE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(AGVROUTE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
@@ -37,7 +44,7 @@ function(embed_text_file input symbol)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${input})
 endfunction()
 embed_text_file(${CMAKE_SOURCE_DIR}/plants/default.json default_plant_json)
-# The repo's other plants, for `bench robustness` run away from the source tree.
+# The repo's other plants, so that `bench deadlock` and `bench robustness` run from any folder.
 embed_text_file(${CMAKE_SOURCE_DIR}/plants/warehouse-two-way.json warehouse_two_way_plant_json)
 embed_text_file(${CMAKE_SOURCE_DIR}/plants/mixed.json mixed_plant_json)
 embed_text_file(${CMAKE_SOURCE_DIR}/src/render/replay_template.html replay_template_html)

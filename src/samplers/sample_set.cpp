@@ -127,7 +127,9 @@ int read_count(const json& doc, const std::string& key, int limit, const std::st
 
 }  // namespace
 
-SampleSet sample_set_from_serializable(const json& doc, const std::string& source) {
+namespace {
+
+SampleSet read_sample_set(const json& doc, const std::string& source, const std::vector<std::string>& known_labels) {
   if (!doc.is_object()) fail_input(source, "expected a SampleSet object (dimod to_serializable())");
   if (json_string_field(doc, "type", "", source) != "SampleSet") fail_input(source, "type: expected \"SampleSet\"");
   const std::string version = doc.contains("version") && doc["version"].is_object()
@@ -145,21 +147,37 @@ SampleSet sample_set_from_serializable(const json& doc, const std::string& sourc
     fail_input(source, "variable_type: expected \"BINARY\" or \"SPIN\", got \"" + vartype + "\"");
   if (!doc.contains("sample_data")) fail_input(source, "sample_data: missing");
 
-  // Column order: variable_labels must be the integers 0..n-1 in some order.
+  // Column order: variable_labels are the integers 0..n-1, or (given the instance's labels)
+  // its q_<agv>_<route> labels, each once in any order.
   std::vector<int> column_var(n);
   std::iota(column_var.begin(), column_var.end(), 0);
   if (doc.contains("variable_labels")) {
     const json& labels = doc["variable_labels"];
-    if (!labels.is_array() || static_cast<int>(labels.size()) != n)
+    if (!labels.is_array() || static_cast<long long>(labels.size()) != n)
       fail_input(source, fmt::format("variable_labels: expected a list of {} labels", n));
+    std::map<std::string, int> var_of_label;
+    for (int v = 0; v < static_cast<int>(known_labels.size()); ++v) var_of_label.emplace(known_labels[v], v);
     std::vector<bool> seen(n, false);
     for (int c = 0; c < n; ++c) {
-      if (!labels[c].is_number_integer() || labels[c].get<long long>() < 0 || labels[c].get<long long>() >= n ||
-          seen[labels[c].get<int>()])
-        fail_input(source, fmt::format("variable_labels[{}]: expected the variable numbers 0..{} each once, got {}",
-                                       c, n - 1, json_shown(labels[c])));
-      column_var[c] = labels[c].get<int>();
-      seen[column_var[c]] = true;
+      const json& label = labels[c];
+      int var = -1;
+      if (label.is_number_integer()) {
+        const long long value = label.get<long long>();
+        if (value >= 0 && value < n) var = static_cast<int>(value);
+      } else if (label.is_string()) {
+        if (known_labels.empty())
+          fail_input(source, fmt::format("variable_labels[{}]: {} is a name; only the integers 0..{} can be read "
+                                         "without the instance",
+                                         c, json_shown(label), n - 1));
+        auto it = var_of_label.find(label.get<std::string>());
+        if (it != var_of_label.end() && it->second < n) var = it->second;
+      }
+      if (var < 0 || seen[var])
+        fail_input(source, fmt::format("variable_labels[{}]: expected each of the variable numbers 0..{}{} once, got {}{}",
+                                       c, n - 1, known_labels.empty() ? "" : " or the instance's labels q_<agv>_<route>",
+                                       json_shown(label), var >= 0 ? " again" : ""));
+      column_var[c] = var;
+      seen[var] = true;
     }
   }
 
@@ -175,8 +193,11 @@ SampleSet sample_set_from_serializable(const json& doc, const std::string& sourc
     set.samples.assign(static_cast<std::size_t>(rows) * n, 0);
     for (int r = 0; r < rows; ++r)
       for (int c = 0; c < n; ++c) {
-        const auto word = static_cast<std::uint32_t>(data[r * words + c / 32]);
-        set.samples[static_cast<std::size_t>(r) * n + column_var[c]] = (word >> (c % 32)) & 1u;
+        const double word = data[r * words + c / 32];
+        if (!(word >= 0 && word <= 4294967295.0) || word != std::floor(word))
+          fail_input(source, fmt::format("sample_data row {}: {:g} is not a packed uint32 word", r, word));
+        set.samples[static_cast<std::size_t>(r) * n + column_var[c]] =
+            (static_cast<std::uint32_t>(word) >> (c % 32)) & 1u;
       }
   } else {
     const std::vector<double> data =
@@ -187,7 +208,7 @@ SampleSet sample_set_from_serializable(const json& doc, const std::string& sourc
         const double value = data[static_cast<std::size_t>(r) * n + c];
         const bool ok = vartype == "BINARY" ? (value == 0 || value == 1) : (value == -1 || value == 1);
         if (!ok)
-          fail_input(source, fmt::format("sample_data row {} variable {}: {} is not a {} value", r, column_var[c],
+          fail_input(source, fmt::format("sample_data row {} variable {}: {:g} is not a {} value", r, column_var[c],
                                          value, vartype == "BINARY" ? "0/1" : "-1/+1"));
         set.samples[static_cast<std::size_t>(r) * n + column_var[c]] = value > 0 ? 1 : 0;
       }
@@ -228,8 +249,22 @@ SampleSet sample_set_from_serializable(const json& doc, const std::string& sourc
   return set;
 }
 
-SampleSet load_sample_set(const std::filesystem::path& path) {
-  return sample_set_from_serializable(read_json_file(path), path.string());
+}  // namespace
+
+SampleSet sample_set_from_serializable(const json& doc, const std::string& source,
+                                       const std::vector<std::string>& labels) {
+  try {
+    return read_sample_set(doc, source, labels);
+  } catch (const json::exception& e) {
+    // A member of the wrong type ("type": 3, "sample_packed": "yes", ...).
+    const std::string text = e.what();
+    const auto cut = text.find("] ");
+    fail_input(source, "a member has the wrong type (" + (cut == std::string::npos ? text : text.substr(cut + 2)) + ")");
+  }
+}
+
+SampleSet load_sample_set(const std::filesystem::path& path, const std::vector<std::string>& labels) {
+  return sample_set_from_serializable(read_json_file(path), path.string(), labels);
 }
 
 void save_sample_set(const std::filesystem::path& path, const SampleSet& set) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "routing/qubo.hpp"
 #include "samplers/components.hpp"
 #include "samplers/onehot.hpp"
@@ -20,6 +22,8 @@ constexpr int kSaSweeps = 1000;
 constexpr int kOnehotSweeps = 100;
 constexpr double kSqaSweepsPerUs = 5;
 constexpr int kSqaTrotterSlices = 16;
+// More sweeps than this per read would only make a period run for hours.
+constexpr int kMaxSweepsPerRead = 1'000'000;
 
 // --anneal-schedule, checked for a reverse anneal (from an initial state) or a forward one.
 AnnealSchedule schedule_option(const SolverOptions& options, bool reverse) {
@@ -167,11 +171,39 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
   return run;
 }
 
+void check_annealer_options(const std::string& name, const SolverOptions& options,
+                            const AnnealerSubmission& submission) {
+  if (!is_annealer(name)) fail_input("--solver", "\"" + name + "\" is not an annealing sampler");
+  if (options.reads < 1) fail_input("--reads", "must be at least 1");
+  if (options.threads < 1) fail_input("--threads", "must be at least 1");
+  const bool reverse = is_reverse_annealer(name);
+  if (submission.by_components && !options.reinitialize_state)
+    fail_input("--no-reinitialize-state", "chained reads need the whole problem, not one per component");
+  AnnealSchedule schedule = reverse ? AnnealSchedule::reverse(options.reversal_distance, options.pause_us)
+                                    : AnnealSchedule::forward();
+  std::string where = reverse ? "--reversal-distance/--pause-us" : "--anneal-schedule";
+  if (!options.anneal_schedule.empty()) {
+    const auto doc = nlohmann::json::parse(options.anneal_schedule, nullptr, false);
+    if (doc.is_discarded()) fail_input("--anneal-schedule", "not valid JSON: " + options.anneal_schedule);
+    schedule = AnnealSchedule::from_json(doc, "--anneal-schedule");
+    where = "--anneal-schedule";
+  }
+  schedule.validate(reverse ? ScheduleKind::reverse : ScheduleKind::forward, where);
+  if (solver_info(name).sampler == SamplerKind::sqa) {
+    const double per_us = options.sweeps_per_us > 0 ? options.sweeps_per_us : kSqaSweepsPerUs;
+    const double sweeps = schedule.total_us() * per_us;
+    if (!(sweeps <= kMaxSweepsPerRead))
+      fail_input(options.sweeps_per_us > 0 ? "--sweeps-per-us" : "--anneal-schedule",
+                 fmt::format("{:g} sweeps per read ({:g} us x {:g} sweeps/us) is more than the limit of {}",
+                             sweeps, schedule.total_us(), per_us, kMaxSweepsPerRead));
+  }
+}
+
 std::unique_ptr<Solver> make_annealer(const SolverInfo& info, const SolverOptions& options) {
   if (info.kind != SolverKind::annealer) fail_input("--solver", "\"" + info.name + "\" is not an annealing sampler");
-  // Checked now, not at the first sample: a problem split into components may never sample.
-  if (!options.anneal_schedule.empty()) schedule_option(options, info.reverse);
-  return std::make_unique<AnnealingSolver>(info.name, options, submission_for(info.name, options));
+  const AnnealerSubmission submission = submission_for(info.name, options);
+  check_annealer_options(info.name, options, submission);
+  return std::make_unique<AnnealingSolver>(info.name, options, submission);
 }
 
 }  // namespace agvroute

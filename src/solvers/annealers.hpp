@@ -54,6 +54,10 @@ std::string describe(const AnnealerSubmission& submission);  // e.g. "by compone
 std::vector<std::string> annealer_names();
 bool is_annealer(const std::string& name);
 bool is_reverse_annealer(const std::string& name);
+// InputError naming the flag when `options` cannot run `name` (bad schedule, too many
+// sweeps, chained reads by components, ...): make_annealer checks this, before any work.
+void check_annealer_options(const std::string& name, const SolverOptions& options,
+                            const AnnealerSubmission& submission);
 // `options.reads`, threads, reversal_distance, pause_us, sweeps, sweeps_per_us, trotter_slices,
 // temperature_mk, reinitialize_state and anneal_schedule are used; InputError on bad ones.
 AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem, const SolverOptions& options,

@@ -168,5 +168,5 @@ TEST(SamplersSampleSet, DeeplyNestedDataIsRefusedWithoutRecursingIntoIt) {
   EXPECT_EQ(read_error(doc), "s.json: sample_data: expected a list of numbers or of rows of numbers, nested deeper");
   doc = to_serializable(small_set());
   doc["variable_labels"][0] = json::parse(std::string(depth, '[') + std::string(depth, ']'));
-  EXPECT_EQ(read_error(doc), "s.json: variable_labels[0]: expected the variable numbers 0..2 each once, got an array of 1");
+  EXPECT_EQ(read_error(doc), "s.json: variable_labels[0]: expected each of the variable numbers 0..2 once, got an array of 1");
 }
