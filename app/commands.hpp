@@ -19,6 +19,9 @@ void add_registered_commands(CLI::App& app);
 
 // Adds solver tuning flags (--time-limit, --reads, --threads, ...) to `command`.
 void add_solver_options(CLI::App& command, SolverOptions& options);
+// After parsing: a solver flag given on the command line that `solver` does not read is an
+// InputError naming the flag (the registry, solvers/solver.hpp, says what each solver reads).
+void check_solver_flags(const CLI::App& command, const std::string& solver);
 // The fault-model flags (app/commands/fault_flags.cpp), and the FaultConfig they make on a plant
 // (InputError naming the flag or file on a bad one).
 struct FaultFlags {

@@ -142,7 +142,10 @@ void add_simulate_command(CLI::App& app) {
       ->check(output_dir());
   add_solver_options(*cmd, flags->solver_options);
   add_fault_options(*cmd, flags->faults);
-  cmd->callback([flags] { run_simulate(*flags); });
+  cmd->callback([cmd, flags] {
+    check_solver_flags(*cmd, flags->solver);
+    run_simulate(*flags);
+  });
 }
 
 }  // namespace

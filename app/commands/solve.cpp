@@ -64,7 +64,10 @@ void add_solve_command(CLI::App& app) {
                   "annealers: write every read as a SampleSet (JSON, Ocean's to_serializable() shape)")
       ->check(output_file());
   add_solver_options(*cmd, flags->options);
-  cmd->callback([flags] { run_solve(*flags); });
+  cmd->callback([cmd, flags] {
+    check_solver_flags(*cmd, flags->solver);
+    run_solve(*flags);
+  });
 }
 
 }  // namespace

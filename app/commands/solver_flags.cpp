@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "util/errors.hpp"
 #include "commands/flag_checks.hpp"
 
 namespace agvroute::cli {
@@ -40,6 +42,27 @@ void add_solver_options(CLI::App& command, SolverOptions& o) {
                    "annealers: post-process every read with a one-hot descent (classical, not part of the emulation)");
   command.add_flag("!--no-reinitialize-state", o.reinitialize_state,
                    "reverse annealers: each read starts from the previous read's final state");
+}
+
+// The flags add_solver_options adds.
+const std::vector<std::string>& solver_flag_names() {
+  static const std::vector<std::string> names = {
+      "--time-limit", "--reads", "--threads", "--reversal-distance", "--pause-us", "--sweeps-per-us", "--temperature-mk",
+      "--trotter", "--sweeps", "--anneal-schedule", "--submission", "--postprocess", "--no-reinitialize-state"};
+  return names;
+}
+
+void check_solver_flags(const CLI::App& command, const std::string& solver) {
+  // The registry says which flags a solver reads; a controller outside it (pibt) reads none.
+  const std::vector<std::string> names = solver_names();
+  const bool registered = std::find(names.begin(), names.end(), solver) != names.end();
+  const std::vector<std::string> used = registered ? solver_info(solver).options : std::vector<std::string>{};
+  for (const std::string& flag : solver_flag_names()) {
+    if (command.count(flag) == 0 || std::find(used.begin(), used.end(), flag) != used.end()) continue;
+    std::string list;
+    for (const std::string& f : used) list += (list.empty() ? "" : ", ") + f;
+    fail_input(flag, fmt::format("is not used by solver {} (it reads {})", solver, list.empty() ? "none of the solver flags" : list));
+  }
 }
 
 }  // namespace agvroute::cli
