@@ -1,6 +1,8 @@
 // The command line as a user meets it: exit codes, one-line errors, nothing half-written.
 #include <gtest/gtest.h>
 
+#include "testing/scratch_dir.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,27 +20,10 @@ struct CommandRun {
   std::string out, err;
 };
 
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("agvroute-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+using agvroute::testkit::slurp;
 
-  fs::path write(const std::string& name, const std::string& text) {
-    const fs::path path = dir_ / name;
-    std::ofstream(path) << text;
-    return path;
-  }
-  static std::string slurp(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
+class Cli : public agvroute::testkit::ScratchDirTest {
+ protected:
   CommandRun run(const std::string& args) {
     const std::string command = std::string(AGVROUTE_BINARY) + " " + args + " > " + (dir_ / "stdout").string() +
                                 " 2> " + (dir_ / "stderr").string();
@@ -53,7 +38,6 @@ class Cli : public ::testing::Test {
     EXPECT_NE(r.err.find(expected), std::string::npos) << "wanted: " << expected << "\ngot: " << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "out")) << "an output was written despite the error";
   }
-  fs::path dir_;
 };
 
 const char* kGoodPlant = R"({"nodes": [{"id": 0, "x": 0, "y": 0, "station": true}, {"id": 1, "x": 1, "y": 0},

@@ -3,6 +3,8 @@
 // stated in --help, and `bench deadlock` runs from any folder.
 #include <gtest/gtest.h>
 
+#include "testing/scratch_dir.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
@@ -26,22 +28,10 @@ struct CliRun {
   std::string out, err;
 };
 
-class Hardening : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("agvroute-hardening-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+using agvroute::testkit::slurp;
 
-  static std::string slurp(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
+class Hardening : public agvroute::testkit::ScratchDirTest {
+ protected:
   // Runs `agvroute ARGS` in dir_ through the shell; `redirect` replaces "> stdout" when given.
   CliRun run(const std::string& args, const std::string& redirect = "") {
     const std::string out = (dir_ / ".stdout").string(), err = (dir_ / ".stderr").string();
@@ -54,7 +44,6 @@ class Hardening : public ::testing::Test {
     return r;
   }
   static std::string readme() { return slurp(fs::path(AGVROUTE_SOURCE_DIR) / "README.md"); }
-  fs::path dir_;
 };
 
 int lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }

@@ -104,15 +104,18 @@ TEST(Instance, RoundTripsThroughJson) {
   EXPECT_EQ(q.group_begin, p.group_begin);
 }
 
+// The error an instance text gets from the loader, or "" when it loads.
+static std::string instance_error(const std::string& text) {
+  try {
+    RoutingProblem::from_json(nlohmann::json::parse(text), "x.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(Instance, BadFilesNameTheItem) {
-  auto error = [](const std::string& text) {
-    try {
-      RoutingProblem::from_json(nlohmann::json::parse(text), "x.json");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  auto error = instance_error;
   EXPECT_EQ(error(R"({"format": "agvroute-problem/1", "horizon": 0, "agvs": []})"),
             "x.json: \"horizon\" must be a whole number from 1 to 10000, got 0");
   EXPECT_EQ(error(R"({"format": "agvroute-problem/1", "horizon": 2, "agvs": [{"routes": []}]})"),
@@ -123,14 +126,7 @@ TEST(Instance, BadFilesNameTheItem) {
 }
 
 TEST(Instance, NumbersAreCheckedForTypeAndRangeBeforeUse) {
-  auto error = [](const std::string& text) {
-    try {
-      RoutingProblem::from_json(nlohmann::json::parse(text), "x.json");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  auto error = instance_error;
   auto doc = [](const std::string& horizon, const std::string& agvs) {
     return R"({"format": "agvroute-problem/1", "horizon": )" + horizon + R"(, "agvs": [)" + agvs + "]}";
   };

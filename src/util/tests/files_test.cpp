@@ -1,6 +1,8 @@
 // Outputs: written whole or not at all, never onto something that is not a regular file.
 #include <gtest/gtest.h>
 
+#include "testing/scratch_dir.hpp"
+
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -18,25 +20,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class Files : public ::testing::Test {
+using testkit::slurp;
+
+class Files : public testkit::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("agvroute-files-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::set<std::string> names(const fs::path& folder) const {
     std::set<std::string> out;
     for (const auto& entry : fs::directory_iterator(folder)) out.insert(entry.path().filename().string());
     return out;
-  }
-  static std::string slurp(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
   }
   static std::string error_of(const std::function<void()>& f) {
     try {
@@ -46,7 +37,6 @@ class Files : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
 };
 
 }  // namespace
