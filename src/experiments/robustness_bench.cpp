@@ -49,6 +49,9 @@ const std::map<std::string, std::vector<Size>>& family_sizes() {
   return table;
 }
 
+// The reference every run is compared with: PIBT on the same plant, fleet and tasks.
+constexpr const char* kBaseline = "pibt";
+
 struct RunRow {
   std::string plant, family, solver;
   int agvs = 0;
@@ -113,7 +116,7 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
   std::vector<std::string> solvers = config.solvers;
   if (solvers.empty()) solvers = {"greedy", "exact", "sa-onehot", "sqa-reverse", "pibt"};
   std::vector<std::string> to_run = solvers;
-  if (std::find(to_run.begin(), to_run.end(), "pibt") == to_run.end()) to_run.push_back("pibt");  // the reference
+  if (std::find(to_run.begin(), to_run.end(), kBaseline) == to_run.end()) to_run.push_back(kBaseline);  // the reference
   for (const std::string& name : to_run) make_controller(name, config.solver_options);  // unknown names fail here
 
   int total = 0;
@@ -145,7 +148,7 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
   // PIBT's tasks and stall on each (plant, fleet).
   std::map<std::pair<std::string, int>, const SimulationResult*> pibt;
   for (const RunRow& row : rows)
-    if (row.solver == "pibt") pibt[{row.plant, row.agvs}] = &row.result;
+    if (row.solver == kBaseline) pibt[{row.plant, row.agvs}] = &row.result;
 
   const int bound = config.stall_bound;
   std::map<std::string, Tally> tally;
