@@ -26,7 +26,7 @@ void check_solver_flags(const CLI::App& command, const std::string& solver);
 // (InputError naming the flag or file on a bad one).
 struct FaultFlags {
   FaultConfig config;
-  std::vector<int> breakdown_steps;
+  std::vector<int> breakdown_steps, person_steps;
   std::string blocked_file;
   std::vector<std::string> manual_moves, breakdowns;
 };

@@ -21,6 +21,12 @@ void add_fault_options(CLI::App& command, FaultFlags& flags) {
                      "faults: T,AGV,STEPS: AGV breaks down in step T for STEPS steps (repeatable)");
   command.add_option("--blocked", flags.blocked_file,
                      "faults: JSON file of nodes and road segments blocked for windows of steps (docs/faults.md)");
+  command.add_option("--person-rate", flags.config.person_rate,
+                     "faults: random \"person in the aisle\" events per hour: a random node blocked for a while")
+      ->capture_default_str();
+  command.add_option("--person-steps", flags.person_steps, "faults: MIN,MAX steps a person blocks a node")
+      ->delimiter(',')->expected(2)->default_str(fmt::format("{},{}", flags.config.person_min_steps,
+                                                             flags.config.person_max_steps));
   command.add_option("--latency-steps", flags.config.latency_steps,
                      "faults: plans are made from the fleet as it was this many steps earlier")
       ->capture_default_str();
@@ -36,6 +42,10 @@ FaultConfig fault_config(const FaultFlags& flags, const Plant& plant, int agvs) 
   if (!flags.breakdown_steps.empty()) {
     config.breakdown_min_steps = flags.breakdown_steps[0];
     config.breakdown_max_steps = flags.breakdown_steps[1];
+  }
+  if (!flags.person_steps.empty()) {
+    config.person_min_steps = flags.person_steps[0];
+    config.person_max_steps = flags.person_steps[1];
   }
   if (!flags.blocked_file.empty()) config.blocked = load_blocked_windows(flags.blocked_file, plant);
   for (const std::string& text : flags.breakdowns) config.scheduled_breakdowns.push_back(parse_breakdown(text));

@@ -67,6 +67,22 @@ void check_fault_windows(const Plant& plant, const nlohmann::json& trace, const 
   }
 }
 
+// When an AGV that finishes a task at t takes its next one: at once, or, when it has broken
+// down by then and stays broken in the next step, in the last step of its breakdown (trace
+// "faults".breakdowns; a breakdown is known from the step it starts in).
+int free_after(const nlohmann::json& trace, int agv, int t) {
+  if (!trace.contains("faults")) return t;
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (const auto& b : trace["faults"].value("breakdowns", nlohmann::json::array()))
+      if (b.at("agv") == agv && b.at("from").get<int>() <= t && t + 1 < b.at("to").get<int>()) {
+        t = b.at("to").get<int>() - 1;
+        moved = true;
+      }
+  }
+  return t;
+}
+
 }  // namespace
 
 ReplayReport replay_trace(const Plant& plant, const nlohmann::json& trace) {
@@ -139,7 +155,7 @@ ReplayReport replay_trace(const Plant& plant, const nlohmann::json& trace) {
       if (t >= static_cast<int>(at.size())) break;
       derived.insert({t, static_cast<int>(i), "completed", task});
       ++report.completed_tasks;
-      if (k + 1 < handed[i].size() && handed[i][k + 1].first != t)
+      if (k + 1 < handed[i].size() && handed[i][k + 1].first != free_after(trace, static_cast<int>(i), t))
         report.errors.push_back(fmt::format("AGV {} completed task {} at t={} but got its next task at t={}", i, task, t,
                                             handed[i][k + 1].first));
     }

@@ -42,6 +42,10 @@ void check_faults(const FaultConfig& f, const Plant& plant, int agvs) {
     fail_input("--breakdown-steps", fmt::format("needs 1 <= MIN <= MAX <= {}", kMaxSteps));
   if (f.latency_steps < 0 || f.latency_steps > 10'000) fail_input("--latency-steps", "must be between 0 and 10000");
   if (f.release_after_steps < 0) fail_input("--release-after", "must be at least 0");
+  if (!(f.person_rate >= 0 && f.person_rate <= 36000))
+    fail_input("--person-rate", "must be between 0 and 36000 events per hour");
+  if (f.person_min_steps < 1 || f.person_max_steps < f.person_min_steps || f.person_max_steps > kMaxSteps)
+    fail_input("--person-steps", fmt::format("needs 1 <= MIN <= MAX <= {}", kMaxSteps));
   for (const ScheduledBreakdown& b : f.scheduled_breakdowns)
     if (b.agv < 0 || b.agv >= agvs) fail_input("--break-down", fmt::format("there is no AGV {} (AGVs 0..{})", b.agv, agvs - 1));
   for (const ManualMove& m : f.manual_moves) {
@@ -113,6 +117,22 @@ ManualMove parse_manual_move(const std::string& text, const Plant& plant) {
   const int node = plant.find_text(id);
   if (node < 0) fail_input("--manual-move", fmt::format("unknown node id \"{}\"", id));
   return {static_cast<int>(parts[0]), static_cast<int>(parts[1]), node};
+}
+
+std::vector<BlockedWindow> person_windows(const FaultConfig& f, const Plant& plant, int steps, std::uint64_t seed,
+                                          double step_seconds) {
+  std::vector<BlockedWindow> windows;
+  if (f.person_rate <= 0) return windows;
+  const double per_step = f.person_rate * step_seconds / 3600.0;
+  const auto span = static_cast<std::uint64_t>(f.person_max_steps - f.person_min_steps + 1);
+  Rng rng(seed);
+  for (int t = 1; t <= steps; ++t) {
+    if (rng.uniform() >= per_step) continue;
+    const int node = static_cast<int>(rng.below(static_cast<std::uint64_t>(plant.num_nodes())));
+    const int duration = f.person_min_steps + static_cast<int>(rng.below(span));
+    windows.push_back({node, -1, t, t + duration});
+  }
+  return windows;
 }
 
 FaultModel::FaultModel(const FaultConfig& config, const Plant& plant, int agvs, std::uint64_t seed,
@@ -191,6 +211,8 @@ nlohmann::json faults_json(const FaultConfig& f, const FaultLog& log, const Plan
           {"breakdown_rate_per_agv_hour", f.breakdown_rate},
           {"breakdown_steps", {f.breakdown_min_steps, f.breakdown_max_steps}},
           {"blocked", blocked_json(f, plant)},
+          {"person_rate_per_hour", f.person_rate},
+          {"person_steps", {f.person_min_steps, f.person_max_steps}},
           {"latency_steps", f.latency_steps},
           {"release_after_steps", f.release_after_steps},
           {"delays", log.delays.size()},

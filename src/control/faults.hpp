@@ -6,7 +6,9 @@
 //   - breakdowns: each working AGV breaks down at `breakdown_rate` per AGV-hour of simulated
 //     time and stays where it is for a number of steps drawn uniformly from
 //     [breakdown_min_steps, breakdown_max_steps], blocking its node until repaired;
-//   - blocked nodes and road segments for time windows (a pallet in the aisle), from a file;
+//   - blocked nodes and road segments for time windows (a pallet in the aisle), from a file, and
+//     random "person in the aisle" events: at `person_rate` per hour of simulated time a random
+//     node is blocked for a number of steps drawn from [person_min_steps, person_max_steps];
 //   - plan latency: the plan for a period is computed from the fleet as it was `latency_steps`
 //     steps earlier, as when plans reach the vehicles late;
 //   - manual moves: at step t an operator puts AGV i down on another (free) node.
@@ -49,6 +51,8 @@ struct FaultConfig {
   int breakdown_min_steps = 60, breakdown_max_steps = 300;
   std::vector<ScheduledBreakdown> scheduled_breakdowns;  // on top of the random ones
   std::vector<BlockedWindow> blocked;
+  double person_rate = 0;  // random blocked-node events per hour over the whole plant
+  int person_min_steps = 5, person_max_steps = 30;
   int latency_steps = 0;
   std::vector<ManualMove> manual_moves;
   // A broken-down AGV that has not picked up its task yet gives it back after this many steps
@@ -56,9 +60,13 @@ struct FaultConfig {
   int release_after_steps = 30;
   bool any() const {
     return delay_prob > 0 || breakdown_rate > 0 || !scheduled_breakdowns.empty() || !blocked.empty() ||
-           latency_steps > 0 || !manual_moves.empty();
+           person_rate > 0 || latency_steps > 0 || !manual_moves.empty();
   }
 };
+
+// The random "person in the aisle" windows of a run of `steps` steps, drawn from the seed.
+std::vector<BlockedWindow> person_windows(const FaultConfig& faults, const Plant& plant, int steps,
+                                          std::uint64_t seed, double step_seconds);
 
 // Checks the values (InputError naming the flag); `agvs` for manual moves.
 void check_faults(const FaultConfig& faults, const Plant& plant, int agvs);

@@ -13,5 +13,6 @@ constexpr std::uint64_t pibt = 0x9b;                  // PIBT's own streams
 constexpr std::uint64_t jam_rescue = 0x9e5c;          // the jam rescue's priority orders
 constexpr std::uint64_t period_solve_base = 1000;     // + period: the solver's seed in that period
 constexpr std::uint64_t faults = 0xfa17;              // delays and breakdowns (control/faults.hpp)
+constexpr std::uint64_t people = 0xfa18;              // random "person in the aisle" windows
 
 }  // namespace agvroute::seed_stream

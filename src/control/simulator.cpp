@@ -55,10 +55,15 @@ ControllerSetup controller_setup(const SimulationConfig& config) {
 
 }  // namespace
 
-SimulationResult simulate(const Plant& plant, Controller& controller, const SimulationConfig& config,
+SimulationResult simulate(const Plant& plant, Controller& controller, const SimulationConfig& given,
                           const ProgressCallback& progress) {
-  check_config(config);
-  check_faults(config.faults, plant, config.agvs);
+  check_config(given);
+  check_faults(given.faults, plant, given.agvs);
+  // Random blocked windows become part of the run's configuration, so the summary lists them.
+  SimulationConfig config = given;
+  for (const BlockedWindow& w : person_windows(given.faults, plant, given.iterations * given.candidates.horizon,
+                                               derive_seed(given.seed, seed_stream::people), 1.0 / given.speed_mps))
+    config.faults.blocked.push_back(w);
   const DistanceTable distances(plant);
   SimulationResult result;
   result.config = config;

@@ -3,6 +3,7 @@
 // on random small plants, every solver's run replays with no collision through the independent
 // checker and loses no task.
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 
@@ -71,7 +72,9 @@ TEST(Faults, RandomFaultMixesNeverCollideAndLoseNoTask) {
   SolverOptions options;
   options.reads = 4;
   int runs = 0, with_faults = 0;
-  for (std::uint64_t seed = 1; runs < 200; ++seed) {
+  // AGVROUTE_FAULT_RUNS=N runs more (or fewer) for a deeper look; the suite runs 200.
+  const int wanted = std::getenv("AGVROUTE_FAULT_RUNS") ? std::atoi(std::getenv("AGVROUTE_FAULT_RUNS")) : 200;
+  for (std::uint64_t seed = 1; runs < wanted; ++seed) {
     Rng rng(seed);
     const Plant& plant = plants[rng.below(plants.size())];
     SimulationConfig config;
@@ -95,6 +98,11 @@ TEST(Faults, RandomFaultMixesNeverCollideAndLoseNoTask) {
       const int arc = static_cast<int>(rng.below(plant.num_arcs()));
       f.blocked.push_back({-1, plant.arc(arc).segment, 0, 15});
     }
+    if (rng.below(3) == 0) {
+      f.person_rate = 2000 * rng.uniform();
+      f.person_min_steps = 1 + static_cast<int>(rng.below(4));
+      f.person_max_steps = f.person_min_steps + static_cast<int>(rng.below(15));
+    }
     f.latency_steps = rng.below(3) == 0 ? static_cast<int>(rng.below(4)) : 0;
     if (rng.below(3) == 0) f.manual_moves.push_back({1 + static_cast<int>(rng.below(20)), 0, static_cast<int>(rng.below(plant.num_nodes()))});
     with_faults += f.any();
@@ -110,7 +118,31 @@ TEST(Faults, RandomFaultMixesNeverCollideAndLoseNoTask) {
     EXPECT_EQ(replay.completed_tasks, result.completed_tasks) << label;
     expect_no_task_lost(result, label);
   }
-  EXPECT_GT(with_faults, 150);
+  EXPECT_GT(with_faults, wanted * 3 / 4);
+}
+
+// People in the aisle: drawn from the seed, listed in the trace, and nobody walks into them.
+TEST(Faults, PeopleInTheAisleBlockRandomNodesForAWhile) {
+  SimulationConfig config;
+  config.iterations = 60;
+  config.faults.person_rate = 600;
+  auto controller = make_controller("exact", {});
+  const Plant plant = Plant::default_plant();
+  const SimulationResult result = simulate(plant, *controller, config);
+  const nlohmann::json trace = nlohmann::json::parse(trace_json(result).dump());
+  const auto& blocked = trace["faults"]["blocked"];
+  // 600 per hour at 2 s a step over 180 steps (0.1 h): 60 expected.
+  EXPECT_GT(blocked.size(), 30u);
+  EXPECT_LT(blocked.size(), 95u);
+  for (const auto& w : blocked) {
+    const int length = w["to"].get<int>() - w["from"].get<int>();
+    EXPECT_GE(length, config.faults.person_min_steps);
+    EXPECT_LE(length, config.faults.person_max_steps);
+  }
+  EXPECT_TRUE(replay_trace(plant, trace).errors.empty());
+  EXPECT_EQ(result.collisions, 0);
+  auto again = make_controller("exact", {});
+  EXPECT_EQ(trace_json(simulate(plant, *again, config))["faults"], trace["faults"]);
 }
 
 TEST(Faults, SameSeedSameFaultsAndNoFaultsChangeNothing) {
