@@ -3,7 +3,9 @@
 // broken-down AGV gets only its stay-put route and its node is closed to everyone else; a
 // blocked node or road segment is closed to everyone. In d*, each closed arc costs the steps it
 // is expected to stay closed, so an AGV waits for a short block and goes round a long one,
-// as a fleet manager re-routes around a vehicle that reports an error.
+// as a fleet manager re-routes around a vehicle that reports an error. An AGV that cannot reach
+// its goal at all while the obstacles last may not end a route on a junction (a node of more
+// than two roads): waiting there for the obstacle to clear would plug everyone else's way.
 #include "control/traffic_policy.hpp"
 
 namespace agvroute {
