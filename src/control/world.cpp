@@ -101,7 +101,7 @@ void World::step(int t) {
   result_.positions.push_back(numbers_now());
   release_tasks(t);
   arrive(t);
-  if (!history_.empty() || config_.faults.latency_steps > 0) {
+  if (config_.faults.latency_steps > 0) {
     history_.push_back(status(t));
     while (static_cast<int>(history_.size()) > config_.faults.latency_steps + 1) history_.pop_front();
   }
