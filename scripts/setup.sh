@@ -4,7 +4,8 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config git ccache
   coinor-libcbc-dev coinor-cbc nlohmann-json3-dev libcli11-dev libfmt-dev
-  libtinyxml2-dev libgtest-dev libgmock-dev libbenchmark-dev python3 python3-matplotlib time)
+  libtinyxml2-dev libgtest-dev libgmock-dev libbenchmark-dev python3 python3-matplotlib time
+  libpaho-mqttpp-dev libpaho-mqtt-dev mosquitto libopenmpi-dev openmpi-bin glpk-utils)
 if [ "${AGVROUTE_WITH_BROWSER:-1}" = 1 ]; then packages+=(chromium); fi
 # Node.js drives Chromium in the replay viewer's end-to-end test (tests/e2e); a node that is
 # already on the PATH (NodeSource, nvm) is used as it is.
