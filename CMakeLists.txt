@@ -32,6 +32,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 find_package(tinyxml2 REQUIRED)  # openTCS plant import (src/io)
+find_package(PahoMqttCpp REQUIRED)  # VDA 5050 over MQTT (src/vda5050/mqtt_link.cpp)
 
 # The default plant and the D-Wave schedule are data files in the repo; they are compiled
 # into the library so that the binary runs with no files beside it.
@@ -65,7 +66,7 @@ list(FILTER LIB_SOURCES EXCLUDE REGEX "/src/testing/")
 add_library(agvroute_lib STATIC ${LIB_SOURCES} ${EMBEDDED_CPP})
 target_include_directories(agvroute_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(agvroute_lib PUBLIC nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
-  PRIVATE PkgConfig::CBC tinyxml2::tinyxml2)
+  PRIVATE PkgConfig::CBC tinyxml2::tinyxml2 PahoMqttCpp::paho-mqttpp3)
 
 add_executable(agvroute ${CMAKE_SOURCE_DIR}/app/main.cpp)
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/commands/*.cpp)
