@@ -96,13 +96,39 @@ void FleetSim::receive() {
 void FleetSim::step() {
   ++t_;
   faults_.draw(t_, log_);
+  // Who drives: an AGV whose next node is free, or is left in this step by the AGV on it (it
+  // follows); one that sees a vehicle still there waits. Moves are made in that order and the
+  // states published in it, so the reports never show two AGVs on one node.
+  std::vector<int> at(plant_.num_nodes(), -1), target(size(), -1), order;
   for (int i = 0; i < size(); ++i) {
+    at[agvs_[i].node()] = i;
     agvs_[i].set_broken(faults_.broken(i, t_));
-    const bool delayed = faults_.delayed(i) && agvs_[i].wants_to_move();
-    if (delayed) log_.delays.emplace_back(t_, i);
-    agvs_[i].step(delayed);
-    if (agvs_[i].take_changed() || t_ - last_published_[i] >= config_.heartbeat_steps) publish_state(i);
+    if (!agvs_[i].wants_to_move()) continue;
+    if (faults_.delayed(i)) {
+      log_.delays.emplace_back(t_, i);
+      continue;
+    }
+    target[i] = agvs_[i].next_node();
   }
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (int i = 0; i < size(); ++i) {
+      if (target[i] < 0 || at[target[i]] >= 0) continue;
+      at[agvs_[i].node()] = -1;
+      at[target[i]] = i;
+      agvs_[i].step(false);
+      target[i] = -1;
+      order.push_back(i);
+      progress = true;
+    }
+  }
+  for (int i = 0; i < size(); ++i) agvs_[i].set_blocked(target[i] >= 0);
+  for (int i : order) {
+    agvs_[i].take_changed();
+    publish_state(i);
+  }
+  for (int i = 0; i < size(); ++i)
+    if (agvs_[i].take_changed() || t_ - last_published_[i] >= config_.heartbeat_steps) publish_state(i);
 }
 
 void FleetSim::stop() {

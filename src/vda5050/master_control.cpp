@@ -126,7 +126,7 @@ bool MasterControl::receive_state(const Message& m, const json& j, long now_ms) 
     agv->manufacturer = s.header.manufacturer;
     agv->serial = s.header.serial_number;
     if (const auto early = early_connections_.find(agv->manufacturer + "/" + agv->serial); early != early_connections_.end()) {
-      agv->connection = early->second;
+      agv->connection = early->second.first;
       early_connections_.erase(early);
     }
   } else {
@@ -184,7 +184,7 @@ bool MasterControl::receive_connection(const Message& m, const json& j) {
     const std::string key = c.header.manufacturer + "/" + c.header.serial_number;
     if (early_connections_.size() >= static_cast<std::size_t>(config_.max_agvs) && !early_connections_.count(key))
       return ignore(m, "connection of an unknown AGV, and too many of them");
-    early_connections_[key] = c.connection_state;
+    early_connections_[key] = {c.connection_state, now_};
     return true;
   }
   Agv& a = **it;
@@ -246,7 +246,41 @@ std::vector<Action> MasterControl::goal_action(Agv& a, int node) {
 
 void MasterControl::release(long now_ms) {
   now_ = now_ms;
-  std::vector<int> owner = owners();
+  // current[n]: the AGV standing on n; ahead[n]: the AGV n is released to (or reported so).
+  std::vector<int> current(plant_.num_nodes(), -1), ahead(plant_.num_nodes(), -1);
+  for (int i = 0; i < size(); ++i) {
+    const Agv& a = *agvs_[i];
+    current[a.node] = i;
+    for (const auto& [n, s] : a.released) ahead[n] = i;
+    for (int n : a.reported_released) ahead[n] = i;
+  }
+  // The node AGV b drives to next, -1 if none.
+  auto next_of = [&](int b) {
+    const Agv& B = *agvs_[b];
+    if (!B.reported_released.empty()) return B.reported_released.front();
+    return B.released.empty() ? -1 : B.released.front().first;
+  };
+  // Whether the chain of AGVs each following the next, from b, comes back to `target` (a swap
+  // or a ring would wait for itself) or is too long to trust.
+  auto chain_reaches = [&](int b, int target) {
+    for (int hop = 0; hop < 8; ++hop) {
+      const int next = next_of(b);
+      const int c = next < 0 ? -1 : current[next];
+      if (c < 0 || c == b) return false;
+      if (c == target) return true;
+      b = c;
+    }
+    return true;
+  };
+  // A node may be released to AGV i if nobody else has it released, and nobody stands on it or
+  // the AGV on it is about to leave it (working, with a released node ahead) along a chain that
+  // does not come back to i: i then follows it, its safety field keeping the distance.
+  auto may_take = [&](int n, int i) {
+    if (ahead[n] >= 0 && ahead[n] != i) return false;
+    const int c = current[n];
+    if (c < 0 || c == i) return true;
+    return !faulted(c, now_ms) && next_of(c) >= 0 && !chain_reaches(c, i);
+  };
   for (int i = 0; i < size(); ++i) {
     Agv& a = *agvs_[i];
     if (a.wanted.empty() || faulted(i, now_ms)) continue;
@@ -263,8 +297,8 @@ void MasterControl::release(long now_ms) {
         a.wanted.clear();
         break;
       }
-      if (owner[n] >= 0 && owner[n] != i) break;
-      owner[n] = i;
+      if (!may_take(n, i)) break;
+      ahead[n] = i;
       base.push_back({n, goal_action(a, n)});
       prev = n;
       a.wanted.pop_front();
@@ -313,6 +347,13 @@ void MasterControl::period(long now_ms) {
   now_ = now_ms;
   const auto started = std::chrono::steady_clock::now();
   ++stats_.periods;
+  // An AGV announced ONLINE whose state has not come yet stands somewhere unknown: wait for it
+  // (at most stale_ms) before releasing anything.
+  for (const auto& [key, early] : early_connections_)
+    if (early.first == "ONLINE" && now_ms - early.second <= config_.stale_ms) {
+      ++stats_.waiting_periods;
+      return;
+    }
   if (agvs_.empty()) return;
   std::vector<AgvStatus> status;
   for (int i = 0; i < size(); ++i) {

@@ -56,6 +56,7 @@ struct MasterConfig {
 
 struct MasterStats {
   long periods = 0, messages_in = 0, messages_out = 0, ignored = 0, send_failures = 0;
+  long waiting_periods = 0;  // periods not planned: an AGV announced ONLINE had not reported where it is
   long orders = 0, order_updates = 0, instant_actions = 0, rejections = 0, resyncs = 0;
   int completed_tasks = 0, assigned_tasks = 0;
   std::vector<double> plan_ms;  // per period: snapshot + controller + orders
@@ -108,7 +109,7 @@ class MasterControl {
   std::deque<Task> queued_tasks_;
   int next_task_id_ = 1'000'000;
   std::vector<std::unique_ptr<Agv>> agvs_;
-  std::map<std::string, std::string> early_connections_;  // manufacturer/serial -> connectionState
+  std::map<std::string, std::pair<std::string, long>> early_connections_;  // manufacturer/serial -> (connectionState, when)
   MasterStats stats_;
   long now_ = 0;
 };

@@ -18,7 +18,7 @@ inline constexpr const char* kVersion = "2.0.0";
 
 struct Header {
   std::uint32_t header_id = 0;
-  std::string timestamp;  // ISO 8601, UTC ("2026-01-01T12:00:00.000Z")
+  std::string timestamp;  // ISO 8601, UTC ("2026-01-01T12:00:00.000000Z")
   std::string version = kVersion;
   std::string manufacturer, serial_number;
 };
@@ -138,7 +138,8 @@ InstantActions instant_actions_from_json(const nlohmann::json& j);
 State state_from_json(const nlohmann::json& j);
 Connection connection_from_json(const nlohmann::json& j);
 
-// The current UTC time as the header's timestamp wants it.
+// The current UTC time as the header's timestamp wants it, to the microsecond (so that the
+// reports of one step can be put in the order they were made).
 std::string timestamp_now();
 
 }  // namespace agvroute::vda5050

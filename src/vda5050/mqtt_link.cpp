@@ -39,10 +39,19 @@ class MqttLink final : public Link {
         ++reconnections_;
       }
     });
+    broker_ = o.broker;
     try {
-      client_.connect(options_)->wait();
+      connecting_ = client_.connect(options_);
     } catch (const mqtt::exception& e) {
       fail_input("--broker", fmt::format("cannot connect to {}: {}", o.broker, e.what()));
+    }
+  }
+  // Waits for the connection begun in the constructor.
+  void wait_connected() {
+    try {
+      connecting_->wait();
+    } catch (const mqtt::exception& e) {
+      fail_input("--broker", fmt::format("cannot connect to {}: {}", broker_, e.what()));
     }
     connected_once_ = true;
   }
@@ -93,6 +102,8 @@ class MqttLink final : public Link {
     }
   }
 
+  std::string broker_;
+  mqtt::token_ptr connecting_;
   mqtt::async_client client_;
   mqtt::connect_options options_;
   std::mutex mutex_;
@@ -104,6 +115,13 @@ class MqttLink final : public Link {
 
 }  // namespace
 
-std::unique_ptr<Link> connect_mqtt(const MqttOptions& options) { return std::make_unique<MqttLink>(options); }
+std::unique_ptr<Link> connect_mqtt(const MqttOptions& options) { return std::move(connect_mqtt_all({options}).front()); }
+
+std::vector<std::unique_ptr<Link>> connect_mqtt_all(const std::vector<MqttOptions>& options) {
+  std::vector<std::unique_ptr<MqttLink>> links;
+  for (const MqttOptions& o : options) links.push_back(std::make_unique<MqttLink>(o));
+  for (auto& link : links) link->wait_connected();
+  return {std::make_move_iterator(links.begin()), std::make_move_iterator(links.end())};
+}
 
 }  // namespace agvroute::vda5050

@@ -5,6 +5,7 @@
 // arrive on Paho's thread and are queued for take().
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "vda5050/link.hpp"
 
@@ -19,6 +20,8 @@ struct MqttOptions {
 
 // Connects (waits up to connect_timeout_s); InputError naming --broker when that fails.
 std::unique_ptr<Link> connect_mqtt(const MqttOptions& options);
+// Several connections at once (each waits for the broker's answer; in parallel that is quick).
+std::vector<std::unique_ptr<Link>> connect_mqtt_all(const std::vector<MqttOptions>& options);
 
 // "mqtt://h:p" -> "tcp://h:p"; InputError naming --broker for anything but mqtt:// or tcp://.
 std::string paho_uri(const std::string& broker);

@@ -170,6 +170,13 @@ bool VirtualAgv::wants_to_move() const {
          edges_.front().released && plant_->find_text(edges_.front().start_node_id) == node_;
 }
 
+int VirtualAgv::next_node() const { return wants_to_move() ? plant_->find_text(nodes_.front().node_id) : -1; }
+
+void VirtualAgv::set_blocked(bool blocked) {
+  if (blocked != blocked_) changed_ = true;
+  blocked_ = blocked;
+}
+
 bool VirtualAgv::step(bool delayed) {
   if (!wants_to_move() || delayed) return false;
   const OrderNode next = nodes_.front();
@@ -197,6 +204,7 @@ State VirtualAgv::state() const {
   s.paused = paused_;
   s.action_states = actions_;
   s.errors = errors_;
+  s.field_violation = blocked_;
   return s;
 }
 

@@ -8,7 +8,8 @@
 //   - an update (same orderId) with a lower orderUpdateId is rejected (orderUpdateError), the
 //     same one is ignored, a greater one must start on the current base's last node with the
 //     same sequenceId, and replaces the horizon;
-//   - it drives along released edges only, one 1 m arc per step, and stops at the base end;
+//   - it drives along released edges only, one 1 m arc per step, and stops at the base end; it
+//     also stops while its safety field sees a vehicle on the next node (fieldViolation);
 //   - actions on a node are done on arrival (pick and drop take no time here); instant actions
 //     cancelOrder, startPause, stopPause, pick and drop.
 #include <deque>
@@ -37,8 +38,11 @@ class VirtualAgv {
   void receive_instant_actions(const nlohmann::json& message);
   // Broken down (a FATAL error in state; it does not move) or repaired.
   void set_broken(bool broken);
-  // Whether it has a released edge to drive and may drive it.
+  // Whether it has a released edge to drive and may drive it, and the node it leads to (-1: none).
   bool wants_to_move() const;
+  int next_node() const;
+  // Its safety field sees another vehicle on the next node: it waits (state's fieldViolation).
+  void set_blocked(bool blocked);
   // One step: along the next released edge unless it cannot or is `delayed`. True if it moved.
   bool step(bool delayed);
 
@@ -64,7 +68,7 @@ class VirtualAgv {
   std::deque<OrderEdge> edges_;
   std::vector<ActionState> actions_;
   std::vector<Error> errors_;
-  bool paused_ = false, broken_ = false, changed_ = true;
+  bool paused_ = false, broken_ = false, blocked_ = false, changed_ = true;
 };
 
 }  // namespace agvroute::vda5050
