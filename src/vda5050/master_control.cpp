@@ -247,10 +247,13 @@ std::vector<Action> MasterControl::goal_action(Agv& a, int node) {
 void MasterControl::release(long now_ms) {
   now_ = now_ms;
   // current[n]: the AGV standing on n; ahead[n]: the AGV n is released to (or reported so).
-  std::vector<int> current(plant_.num_nodes(), -1), ahead(plant_.num_nodes(), -1);
+  // Reports from different AGVs may arrive out of order, so that two seem to stand on one node
+  // for a moment (one has left it, the other's report came first): such a node is taken.
+  std::vector<int> current(plant_.num_nodes(), -1), ahead(plant_.num_nodes(), -1), standing(plant_.num_nodes(), 0);
   for (int i = 0; i < size(); ++i) {
     const Agv& a = *agvs_[i];
     current[a.node] = i;
+    ++standing[a.node];
     for (const auto& [n, s] : a.released) ahead[n] = i;
     for (int n : a.reported_released) ahead[n] = i;
   }
@@ -278,7 +281,8 @@ void MasterControl::release(long now_ms) {
   auto may_take = [&](int n, int i) {
     if (ahead[n] >= 0 && ahead[n] != i) return false;
     const int c = current[n];
-    if (c < 0 || c == i) return true;
+    if (c < 0 || (c == i && standing[n] == 1)) return true;
+    if (standing[n] > 1) return false;
     return !faulted(c, now_ms) && next_of(c) >= 0 && !chain_reaches(c, i);
   };
   for (int i = 0; i < size(); ++i) {
