@@ -87,6 +87,19 @@ if(AGVROUTE_BUILD_TESTS)
     AGVROUTE_BINARY="$<TARGET_FILE:agvroute>")
   add_dependencies(agvroute_tests agvroute)
   gtest_discover_tests(agvroute_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  # VDA 5050 end to end: Mosquitto on a free loopback port, `serve` and `fleet-sim` (tests/e2e/vda5050_e2e.py);
+  # the log checker validates every message and replays the reported positions.
+  add_executable(vda5050_log_check ${CMAKE_SOURCE_DIR}/tests/e2e/vda5050_log_check.cpp)
+  target_link_libraries(vda5050_log_check PRIVATE agvroute_lib)
+  find_program(MOSQUITTO_EXECUTABLE mosquitto PATHS /usr/sbin)
+  find_package(Python3 COMPONENTS Interpreter)
+  foreach(mode plain faults fuzz)
+    add_test(NAME e2e.vda5050_${mode}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/e2e/vda5050_e2e.py --mode ${mode}
+        --agvroute $<TARGET_FILE:agvroute> --checker $<TARGET_FILE:vda5050_log_check>
+        --mosquitto ${MOSQUITTO_EXECUTABLE} --work ${CMAKE_BINARY_DIR}/e2e-vda5050-${mode})
+    set_tests_properties(e2e.vda5050_${mode} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
+  endforeach()
   # The replay viewer driven in headless Chromium (tests/e2e/); it fails, never skips, when
   # Node.js, its packages (npm ci, run by scripts/setup.sh) or Chromium are missing.
   find_program(NODE_EXECUTABLE NAMES node nodejs)
