@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <fstream>
 #include <memory>
 #include <thread>
 
@@ -24,7 +25,7 @@ std::atomic<bool> stop_requested{false};
 void request_stop(int) { stop_requested = true; }
 
 struct FleetSimFlags {
-  std::string plant_file, broker, map_id;
+  std::string plant_file, broker, map_id, trace_file;
   vda5050::FleetSimConfig config;
   double time_scale = 1;
   double heartbeat_s = 30;
@@ -54,7 +55,18 @@ void run_fleet_sim(FleetSimFlags flags) {
   config.heartbeat_steps = std::max(1, static_cast<int>(flags.heartbeat_s * config.speed_mps));
   const double step_ms = 1000.0 / config.speed_mps / flags.time_scale;
 
+  std::ofstream trace;
+  if (!flags.trace_file.empty()) {
+    trace.open(flags.trace_file, std::ios::trunc);
+    if (!trace) fail_input("--trace", fmt::format("cannot write {}", flags.trace_file));
+  }
   vda5050::FleetSim fleet(plant, config);
+  auto write_trace = [&] {
+    if (!trace.is_open()) return;
+    nlohmann::json nodes = nlohmann::json::array();
+    for (int i = 0; i < fleet.size(); ++i) nodes.push_back(plant.id_json(fleet.agv(i).node()));
+    trace << nlohmann::json{{"t", fleet.time()}, {"nodes", nodes}}.dump() << '\n';
+  };
   std::vector<vda5050::LastWill> wills;
   for (int i = 0; i < fleet.size(); ++i) wills.push_back(fleet.last_will(i));
   std::vector<vda5050::MqttOptions> options;
@@ -65,6 +77,7 @@ void run_fleet_sim(FleetSimFlags flags) {
   for (auto& link : links) raw.push_back(link.get());
   fleet.attach(raw);
   fleet.start();
+  write_trace();
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   const auto t0 = std::chrono::steady_clock::now();
@@ -75,7 +88,10 @@ void run_fleet_sim(FleetSimFlags flags) {
     if (flags.seconds > 0 && elapsed_ms() >= flags.seconds * 1000) break;
     if (flags.steps > 0 && fleet.time() >= flags.steps) break;
     fleet.receive();
-    if (elapsed_ms() >= (fleet.time() + 1) * step_ms) fleet.step();
+    if (elapsed_ms() >= (fleet.time() + 1) * step_ms) {
+      fleet.step();
+      write_trace();
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   fleet.receive();
@@ -109,6 +125,8 @@ void add_fleet_sim_command(CLI::App& app) {
       ->capture_default_str()->check(whole_number(0, kMaxIterations));
   cmd->add_option("--seconds", flags->seconds, "stop after this many wall-clock seconds (0: run until stopped)")
       ->capture_default_str()->check(finite_number(0, 1e7));
+  cmd->add_option("--trace", flags->trace_file, "write every AGV's node after every step here, one JSON object a line")
+      ->check(output_file());
   add_fault_options(*cmd, flags->faults);
   cmd->callback([flags] { run_fleet_sim(*flags); });
 }

@@ -29,6 +29,7 @@ struct MasterControl::Agv {
   std::uint32_t reported_update = 0;
   std::vector<int> reported_released;  // released nodes still ahead
   bool rejected = false;               // reported an error on the master's current order
+  long blocked_since = -1;             // its safety field has seen a vehicle ahead since then
   // The master's order.
   OrderBuilder builder;
   std::deque<std::pair<int, std::uint32_t>> released;  // released nodes ahead: (node, sequenceId)
@@ -142,6 +143,8 @@ bool MasterControl::receive_state(const Message& m, const json& j, long now_ms) 
   a.reported_order = s.order_id;
   a.reported_update = s.order_update_id;
   a.reported_released = std::move(ahead);
+  if (!s.field_violation) a.blocked_since = -1;
+  else if (a.blocked_since < 0) a.blocked_since = now_ms;
   a.fatal = std::any_of(s.errors.begin(), s.errors.end(), [](const Error& e) { return e.level == "FATAL"; });
   a.rejected = a.builder.active() && std::any_of(s.errors.begin(), s.errors.end(), [&](const Error& e) {
     return std::any_of(e.references.begin(), e.references.end(), [&](const ErrorReference& r) {
@@ -373,6 +376,22 @@ void MasterControl::period(long now_ms) {
       a.rejected = false;
       a.action_sent = false;
       ++stats_.resyncs;
+    }
+    // Waiting behind a vehicle that will not move on (it was thought to be leaving when the
+    // node was released, but reports were lost, or it broke down): cancel, and plan afresh.
+    if (a.builder.active() && a.blocked_since >= 0 && now_ms - a.blocked_since > config_.resync_ms &&
+        now_ms - a.last_cancel_ms > config_.resync_ms && !faulted(i, now_ms)) {
+      InstantActions cancel;
+      cancel.actions.push_back({"cancelOrder", fmt::format("{}-cancel-{}", a.serial, stats_.periods), "HARD", {}});
+      send(a, TopicKind::instant_actions, to_json(cancel));
+      ++stats_.instant_actions;
+      ++stats_.cancels;
+      a.last_cancel_ms = now_ms;
+      a.builder.reset();
+      a.released.clear();
+      a.wanted.clear();
+      a.unconfirmed_since = -1;
+      a.action_sent = false;
     }
     // An order the master does not know is under way: cancel it.
     if (!standing && (!a.builder.active() || a.reported_order != a.builder.order_id()) && !faulted(i, now_ms) &&

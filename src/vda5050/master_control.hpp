@@ -12,7 +12,8 @@
 // An AGV whose state is stale, that is not ONLINE, or that reports a FATAL error is a fault: the
 // planner sees it broken down (an obstacle, control/faults.hpp) and it gets no orders. An AGV
 // that lost or rejected an order is given a new one once it stands still; one that runs an order
-// the master does not know gets cancelOrder.
+// the master does not know, or that has waited behind a vehicle that does not move on for
+// resync_ms, gets cancelOrder.
 // Incoming messages that are oversize, not JSON, invalid (vda5050/validator.hpp), of another
 // interface or manufacturer, replayed (headerId not above the last one), or that place an AGV
 // off the plant are counted and ignored.
@@ -57,6 +58,7 @@ struct MasterConfig {
 struct MasterStats {
   long periods = 0, messages_in = 0, messages_out = 0, ignored = 0, send_failures = 0;
   long waiting_periods = 0;  // periods not planned: an AGV announced ONLINE had not reported where it is
+  long cancels = 0;  // orders cancelled because the AGV waited behind one that did not move on
   long orders = 0, order_updates = 0, instant_actions = 0, rejections = 0, resyncs = 0;
   int completed_tasks = 0, assigned_tasks = 0;
   std::vector<double> plan_ms;  // per period: snapshot + controller + orders

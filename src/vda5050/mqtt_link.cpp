@@ -20,9 +20,18 @@ std::string paho_uri(const std::string& broker) {
 
 namespace {
 
+// Messages published while the connection is down are kept (up to kBuffered) and sent, in
+// order, once it is back: the reports of a vehicle are not lost to a broker restart.
+constexpr int kBuffered = 100'000;
+mqtt::create_options buffering() {
+  mqtt::create_options options(MQTTVERSION_3_1_1, kBuffered);
+  options.set_send_while_disconnected(true, false);
+  return options;
+}
+
 class MqttLink final : public Link {
  public:
-  explicit MqttLink(const MqttOptions& o) : client_(paho_uri(o.broker), o.client_id) {
+  explicit MqttLink(const MqttOptions& o) : client_(paho_uri(o.broker), o.client_id, buffering(), nullptr) {
     options_.set_clean_session(true);
     options_.set_keep_alive_interval(5);
     options_.set_automatic_reconnect(1, 8);
@@ -63,7 +72,6 @@ class MqttLink final : public Link {
   }
 
   bool publish(const std::string& topic, const std::string& payload, int qos, bool retained) override {
-    if (!client_.is_connected()) return false;
     try {
       client_.publish(topic, payload.data(), payload.size(), qos, retained);
       return true;

@@ -1,7 +1,8 @@
 #pragma once
 // A Link over MQTT 3.1.1 through Eclipse Paho C++ (Debian's libpaho-mqttpp-dev): connects to
 // a broker URI ("mqtt://127.0.0.1:1883" or "tcp://..."), reconnects on its own after a loss
-// (1 s to 8 s between tries) and subscribes again to everything it was subscribed to. Messages
+// (1 s to 8 s between tries) and subscribes again to everything it was subscribed to. What is
+// published while the connection is down is buffered and sent when it is back. Messages
 // arrive on Paho's thread and are queued for take().
 #include <memory>
 #include <string>

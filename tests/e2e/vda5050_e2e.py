@@ -124,7 +124,7 @@ def run(args):
     broker = start_broker(args.mosquitto, work, port)
     url = f"mqtt://127.0.0.1:{port}"
     fleet_cmd = [args.agvroute, "fleet-sim", "--broker", url, "--agvs", str(AGVS), "--time-scale", str(TIME_SCALE),
-                 "--seconds", "400"]
+                 "--seconds", "400", "--trace", os.path.join(work, "fleet-trace.jsonl")]
     if args.mode == "faults":
         fleet_cmd += ["--delay-prob", "0.05", "--break-down", "300,4,100"]
     fleet = subprocess.Popen(fleet_cmd, stdout=open(os.path.join(work, "fleet.out"), "w"),
@@ -177,7 +177,8 @@ def run(args):
     if serve.returncode != 0:
         fail.append(f"serve exited with {serve.returncode}")
     summary = json.loads(out.strip().splitlines()[-1])
-    check = json.loads(subprocess.run([args.checker, log], capture_output=True, text=True, check=True).stdout)
+    check = json.loads(subprocess.run([args.checker, log, os.path.join(work, "fleet-trace.jsonl")],
+                                      capture_output=True, text=True, check=True).stdout)
     sim = subprocess.run([args.agvroute, "simulate", "--agvs", str(AGVS), "--iterations", str(PERIODS),
                           "--solver", "greedy", "--seed", "1"], capture_output=True, text=True, check=True).stdout
     simulated = int([l for l in sim.splitlines() if "completed tasks" in l][0].split()[-1])
@@ -186,8 +187,11 @@ def run(args):
     print(json.dumps(report, indent=1))
     if check["invalid"]:
         fail.append(f"{check['invalid']} invalid messages, first: {check.get('first_invalid')}")
-    if check["collisions"]:
-        fail.append(f"{check['collisions']} collisions, first: {check.get('first_collision')}")
+    if check["trace_collisions"] or check["trace_steps"] < PERIODS * 3 * 0.9:
+        fail.append(f"{check['trace_collisions']} collisions in {check['trace_steps']} steps of the fleet's positions")
+    # The reports replayed: exact unless the broker restart lost some (then only the trace counts).
+    if check["collisions"] and args.mode != "faults":
+        fail.append(f"{check['collisions']} collisions in the reports, first: {check.get('first_collision')}")
     if summary["periods"] != PERIODS:
         fail.append(f"serve ran {summary['periods']} periods, not {PERIODS}")
     if summary["agvs"] != AGVS:

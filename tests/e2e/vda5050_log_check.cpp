@@ -4,7 +4,9 @@
 // (control/checker.hpp). Prints one JSON object:
 //   {"messages", "invalid", "ignored", "states", "collisions", "drops_finished", "first_invalid",
 //    "first_collision", "last_drop_ms": [ms of each finished drop]}
-// Usage: vda5050_log_check LOG [PLANT]
+// With a `fleet-sim --trace` file it also replays the AGVs' positions step by step
+// ("trace_collisions", "trace_steps"): exact even where reports were lost to a broker restart.
+// Usage: vda5050_log_check LOG [FLEET_TRACE]
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -26,10 +28,10 @@ using nlohmann::json;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << "usage: vda5050_log_check LOG [PLANT]\n";
+    std::cerr << "usage: vda5050_log_check LOG [FLEET_TRACE]\n";
     return 2;
   }
-  const Plant plant = argc > 2 ? Plant::load(argv[2]) : Plant::default_plant();
+  const Plant plant = Plant::default_plant();
   std::ifstream in(argv[1]);
   json report = {{"messages", 0}, {"invalid", 0}, {"ignored", 0}, {"states", 0}, {"collisions", 0}, {"drops_finished", 0}};
   std::vector<std::tuple<std::string, std::string, int>> states;  // timestamp, serial, node
@@ -87,6 +89,22 @@ int main(int argc, char** argv) {
     at = std::move(after);
   }
   report["collisions"] = collisions;
+  if (argc > 2) {
+    std::ifstream t(argv[2]);
+    std::vector<int> before;
+    int steps = 0, trace_collisions = 0;
+    while (std::getline(t, line)) {
+      const json step = json::parse(line, nullptr, false);
+      if (step.is_discarded()) continue;
+      std::vector<int> now;
+      for (const json& id : step["nodes"]) now.push_back(plant.find(id));
+      if (!before.empty()) trace_collisions += count_step_violations(plant, before, now);
+      before = std::move(now);
+      ++steps;
+    }
+    report["trace_steps"] = steps;
+    report["trace_collisions"] = trace_collisions;
+  }
   report["drops_finished"] = static_cast<int>(drops.size());
   report["drop_ms"] = drop_ms;
   std::cout << report.dump() << "\n";
