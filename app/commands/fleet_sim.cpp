@@ -2,6 +2,7 @@
 // one MQTT connection (and last will) per AGV.
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <csignal>
 #include <fstream>
 #include <memory>
@@ -57,8 +58,8 @@ void run_fleet_sim(FleetSimFlags flags) {
 
   std::ofstream trace;
   if (!flags.trace_file.empty()) {
-    trace.open(flags.trace_file, std::ios::trunc);
-    if (!trace) fail_input("--trace", fmt::format("cannot write {}", flags.trace_file));
+    const std::filesystem::path folder = std::filesystem::absolute(flags.trace_file).parent_path();
+    if (!std::filesystem::is_directory(folder)) fail_input("--trace", fmt::format("folder {} does not exist", folder.string()));
   }
   vda5050::FleetSim fleet(plant, config);
   auto write_trace = [&] {
@@ -75,6 +76,10 @@ void run_fleet_sim(FleetSimFlags flags) {
   std::vector<std::unique_ptr<vda5050::Link>> links = vda5050::connect_mqtt_all(options);
   std::vector<vda5050::Link*> raw;
   for (auto& link : links) raw.push_back(link.get());
+  if (!flags.trace_file.empty()) {  // only once the broker is there: a refused run writes nothing
+    trace.open(flags.trace_file, std::ios::trunc);
+    if (!trace) fail_input("--trace", fmt::format("cannot write {}", flags.trace_file));
+  }
   fleet.attach(raw);
   fleet.start();
   write_trace();

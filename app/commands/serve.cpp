@@ -1,6 +1,7 @@
 // `agvroute serve`: agvroute as a VDA 5050 master control over MQTT (vda5050/master_control.hpp).
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <csignal>
 #include <fstream>
 #include <memory>
@@ -71,9 +72,12 @@ void run_serve(ServeFlags flags) {
   config.task_topic = flags.task_topic;
   if (!flags.tasks_file.empty()) config.tasks = load_tasks(flags.tasks_file, plant);
   make_controller(flags.solver, config.solver_options);  // an unknown solver fails here, before any connection
-  MessageLog log(flags.log_file);
-
+  if (!flags.log_file.empty()) {
+    const std::filesystem::path folder = std::filesystem::absolute(flags.log_file).parent_path();
+    if (!std::filesystem::is_directory(folder)) fail_input("--log", fmt::format("folder {} does not exist", folder.string()));
+  }
   auto link = vda5050::connect_mqtt({flags.broker, fmt::format("agvroute-serve-{}", ::getpid()), nullptr, 5});
+  MessageLog log(flags.log_file);  // only once the broker is there: a refused run writes nothing
   vda5050::MasterControl master(plant, config, *link);
   const auto t0 = std::chrono::steady_clock::now();
   auto now_ms = [&] {
