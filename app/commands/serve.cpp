@@ -122,6 +122,7 @@ void run_serve(ServeFlags flags) {
                             {"order_updates", s.order_updates},
                             {"instant_actions", s.instant_actions},
                             {"resyncs", s.resyncs},
+                            {"rejections", s.rejections},
                             {"cancels", s.cancels},
                             {"waiting_periods", s.waiting_periods},
                             {"plan_ms", {{"p50", s.plan_ms.empty() ? 0.0 : percentile(s.plan_ms, 0.5)},

@@ -146,11 +146,13 @@ bool MasterControl::receive_state(const Message& m, const json& j, long now_ms) 
   if (!s.field_violation) a.blocked_since = -1;
   else if (a.blocked_since < 0) a.blocked_since = now_ms;
   a.fatal = std::any_of(s.errors.begin(), s.errors.end(), [](const Error& e) { return e.level == "FATAL"; });
+  const bool was_rejected = a.rejected;
   a.rejected = a.builder.active() && std::any_of(s.errors.begin(), s.errors.end(), [&](const Error& e) {
     return std::any_of(e.references.begin(), e.references.end(), [&](const ErrorReference& r) {
       return r.key == "orderId" && r.value == a.builder.order_id();
     });
   });
+  if (a.rejected && !was_rejected) ++stats_.rejections;
   if (a.builder.active() && s.order_id == a.builder.order_id()) {
     while (!a.released.empty() && a.released.front().second <= s.last_node_sequence_id) a.released.pop_front();
     if (s.order_update_id == a.builder.order_update_id()) a.unconfirmed_since = -1;
