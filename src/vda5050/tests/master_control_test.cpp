@@ -115,3 +115,43 @@ TEST(Vda5050MasterControl, IgnoresHostileMessagesAndKeepsGoing) {
 
 }  // namespace
 }  // namespace agvroute::vda5050
+
+namespace agvroute::vda5050 {
+namespace {
+
+TEST(Vda5050MasterControl, TakesTasksFromATopicAndCompletesThem) {
+  const Plant plant = Plant::default_plant();
+  MemoryHub hub;
+  auto link = hub.connect();
+  auto client = hub.connect();
+  MasterConfig config = master_config();
+  config.task_topic = "tasks";
+  MasterControl master(plant, config, *link);
+  master.start();
+  FleetSimConfig fc;
+  fc.agvs = 2;
+  FleetSim fleet(plant, fc);
+  auto l0 = hub.connect(), l1 = hub.connect();
+  fleet.attach({l0.get(), l1.get()});
+  fleet.start();
+  const std::string a = plant.id_text(plant.stations()[0]), b = plant.id_text(plant.stations()[3]);
+  client->publish("tasks", nlohmann::json{{"pickup", a}, {"dropoff", b}, {"id", 7}}.dump());
+  client->publish("tasks", R"({"pickup": "no-such-station", "dropoff": 1})");
+  long now = 0;
+  for (int step = 0; step < 300 && master.stats().completed_tasks < 1; ++step) {
+    for (int r = 0; r < 20 && hub.deliver() > 0; ++r) {
+      for (const Message& m : link->take()) master.receive(m, now);
+      master.release(now);
+      fleet.receive();
+    }
+    if (step % 3 == 0) master.period(now);
+    fleet.step();
+    now += 2000;
+  }
+  EXPECT_EQ(master.stats().completed_tasks, 1);
+  EXPECT_EQ(master.stats().assigned_tasks, 1);  // the bad one was ignored, nothing else came
+  EXPECT_EQ(master.stats().ignored, 1);
+}
+
+}  // namespace
+}  // namespace agvroute::vda5050
