@@ -23,7 +23,9 @@ namespace agvroute::cli {
 namespace {
 
 std::atomic<bool> stop_requested{false};
+std::atomic<int> pause_requested{0};  // 1: pause the fleet, 2: resume it
 void request_stop(int) { stop_requested = true; }
+void request_pause(int signal) { pause_requested = signal == SIGUSR1 ? 1 : 2; }
 
 struct ServeFlags {
   std::string plant_file, broker, interface_name = "uagv", manufacturer, solver = "greedy", tasks_file, task_topic,
@@ -89,6 +91,8 @@ void run_serve(ServeFlags flags) {
   master.start();
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
+  std::signal(SIGUSR1, request_pause);
+  std::signal(SIGUSR2, request_pause);
   long next_period = flags.period_ms;
   while (!stop_requested) {
     const long now = now_ms();
@@ -97,6 +101,7 @@ void run_serve(ServeFlags flags) {
       const bool used = master.receive(m, now);
       log.write(now, "in", m, !used);
     }
+    if (const int p = pause_requested.exchange(0); p != 0) master.pause_fleet(p == 1);
     master.release(now);
     if (now >= next_period) {
       master.period(now);

@@ -229,7 +229,7 @@ TEST_F(Hardening, UnknownCommandsAreNamedWithTheKnownOnes) {
   const CliRun r = run("simualte");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "agvroute: error: unknown command \"simualte\" (known: simulate, solve, evaluate, export, plant, "
-                   "render, bench, experiment)\n");
+                   "render, serve, fleet-sim, bench, experiment)\n");
 }
 
 TEST_F(Hardening, BenchDeadlockRunsFromAnyFolder) {

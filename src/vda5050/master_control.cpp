@@ -341,6 +341,17 @@ void MasterControl::release(long now_ms) {
   }
 }
 
+void MasterControl::pause_fleet(bool pause) {
+  for (auto& agv : agvs_) {
+    InstantActions act;
+    act.actions.push_back({pause ? "startPause" : "stopPause",
+                           fmt::format("{}-{}-{}", agv->serial, pause ? "pause" : "resume", stats_.instant_actions), "HARD",
+                           {}});
+    send(*agv, TopicKind::instant_actions, to_json(act));
+    ++stats_.instant_actions;
+  }
+}
+
 void MasterControl::restart_controller() {
   controller_ = make_controller(config_.solver, config_.solver_options);
   ControllerSetup setup;

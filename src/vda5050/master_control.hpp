@@ -78,6 +78,10 @@ class MasterControl {
   // Plans one period and sends the orders.
   void period(long now_ms);
 
+  // Stops (startPause) or resumes (stopPause) every AGV at once, by instant action; a paused
+  // fleet keeps its orders.
+  void pause_fleet(bool pause);
+
   int size() const { return static_cast<int>(agvs_.size()); }
   // AGV i's serial number and node (index) as last reported.
   const std::string& serial(int i) const;

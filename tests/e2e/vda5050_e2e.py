@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """VDA 5050 end to end: starts Mosquitto on a free loopback port (a temporary config:
 `listener PORT 127.0.0.1`, `allow_anonymous true`), `agvroute fleet-sim` with 20 AGVs on the
-default plant at time scale 50 and `agvroute serve` for the equivalent of 500 periods, then
+default plant at time scale 25 and `agvroute serve` for the equivalent of 500 periods, then
 checks the message log with vda5050_log_check (every message valid, no collision in the
 reported positions) and compares the tasks completed with `agvroute simulate`.
 
@@ -27,7 +27,7 @@ import time
 
 AGVS = 20
 PERIODS = 500
-TIME_SCALE = 50
+TIME_SCALE = 25
 STEP_MS = 2000 / TIME_SCALE      # 0.5 m/s, 1 m arcs
 PERIOD_MS = int(3 * STEP_MS)     # horizon 3 steps
 

@@ -151,6 +151,14 @@ TEST(Vda5050MasterControl, TakesTasksFromATopicAndCompletesThem) {
   EXPECT_EQ(master.stats().completed_tasks, 1);
   EXPECT_EQ(master.stats().assigned_tasks, 1);  // the bad one was ignored, nothing else came
   EXPECT_EQ(master.stats().ignored, 1);
+  // Paused, nobody moves; resumed, they take orders again.
+  master.pause_fleet(true);
+  for (int r = 0; r < 5 && hub.deliver() > 0; ++r) fleet.receive();
+  EXPECT_TRUE(fleet.agv(0).paused());
+  EXPECT_TRUE(fleet.agv(1).paused());
+  master.pause_fleet(false);
+  for (int r = 0; r < 5 && hub.deliver() > 0; ++r) fleet.receive();
+  EXPECT_FALSE(fleet.agv(0).paused());
 }
 
 }  // namespace
