@@ -18,6 +18,7 @@ namespace {
 struct GenerateFlags {
   GenerateOptions options;
   std::string ring = "one-way";
+  std::string aisles = "two-way";
   std::string out;
 };
 
@@ -25,6 +26,9 @@ void run_generate(GenerateFlags flags) {
   if (flags.ring != "one-way" && flags.ring != "two-way")
     fail_input("--ring", "must be one-way or two-way, got \"" + flags.ring + "\"");
   flags.options.ring_two_way = flags.ring == "two-way";
+  if (flags.aisles != "one-way" && flags.aisles != "two-way")
+    fail_input("--aisles", "must be one-way or two-way, got \"" + flags.aisles + "\"");
+  flags.options.one_way_aisles = flags.aisles == "one-way";
   if (!flags.out.empty() && std::filesystem::is_directory(flags.out)) fail_input(flags.out, "is a folder, not a file");
   const nlohmann::json doc = generate_plant(flags.options);  // checks the flags first
   const Plant plant = Plant::from_json(doc, doc.value("name", "generated plant"));
@@ -49,13 +53,16 @@ void add_plant_generate_command(CLI::App& app) {
   cmd->add_option("--family", o.family, "layout family (plant/generate.hpp describes each)")->required();
   cmd->add_option("--seed", o.seed, "seed")->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--width", o.width,
-                  "grid/sorting/random: intersections across; aisles: aisles; fishbone: spurs per side (0: default)");
+                  "grid/sorting/random: intersections across; aisles: aisles; fishbone: spurs per side; kiva: shelf blocks "
+                  "across (0: default)");
   cmd->add_option("--height", o.height,
-                  "grid/sorting/random: intersections down; aisles: aisle length m; fishbone: spur length m (0: default)");
-  cmd->add_option("--spacing", o.spacing, "m between intersections, aisles or spurs (0: default)");
+                  "grid/sorting/random: intersections down; aisles: aisle length m; fishbone: spur length m; kiva: shelf "
+                  "bands down (0: default)");
+  cmd->add_option("--spacing", o.spacing, "m between intersections, aisles or spurs; kiva: shelf length (0: default)");
   cmd->add_option("--stations", o.stations, "grid, random: number of stations (0: default)");
   cmd->add_option("--cross-aisles", o.cross, "aisles: number of two-way cross aisles")->capture_default_str();
   cmd->add_option("--ring", flags->ring, "aisles: one-way or two-way perimeter ring")->capture_default_str();
+  cmd->add_option("--aisles", flags->aisles, "kiva: one-way or two-way aisles")->capture_default_str();
   cmd->add_option("--one-way-share", o.one_way_share, "random: share of one-way roads")->capture_default_str();
   cmd->add_option("--out", flags->out, "output file; default: standard output");
   cmd->callback([flags] { run_generate(*flags); });

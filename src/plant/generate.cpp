@@ -294,6 +294,42 @@ void random_mix(PlantBuilder& plant, const GenerateOptions& o, Rng& rng) {
   place_stations(plant, midpoints(plant, w, h, s), o.stations, rng);
 }
 
+// RHCR's kiva.map (Li et al., AAAI 2021) is this layout with 3 x 8 shelf blocks of 10:
+// bands of (endpoint row, shelf row, endpoint row, aisle row) between a top aisle and the
+// bottom one, shelf blocks one column apart, and a 6-column margin each side for the
+// work stations. Shelves are not nodes; every endpoint (a free cell beside a shelf) is a
+// station. One-way: rows alternate east/west and columns north/south (Manhattan).
+void kiva(PlantBuilder& plant, const GenerateOptions& o, Rng&) {
+  const int shelf = o.spacing, margin = 6;
+  const int width = 2 * margin + o.width * shelf + o.width + 1, height = 4 * o.height + 1;
+  auto is_shelf = [&](int x, int y) {
+    if (y % 4 != 2) return false;
+    const int inner = x - margin;
+    return inner >= 0 && inner < o.width * (shelf + 1) + 1 && inner % (shelf + 1) != 0;
+  };
+  auto is_endpoint = [&](int x, int y) {
+    return !is_shelf(x, y) && ((y > 0 && is_shelf(x, y - 1)) || (y + 1 < height && is_shelf(x, y + 1)));
+  };
+  std::vector<int> id(static_cast<std::size_t>(width) * height, -1);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      if (!is_shelf(x, y)) id[y * width + x] = plant.node(x, y, is_endpoint(x, y));
+  const bool two_way = !o.one_way_aisles;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const int v = id[y * width + x];
+      if (v < 0) continue;
+      if (x + 1 < width && id[y * width + x + 1] >= 0) {  // along the row
+        const int w = id[y * width + x + 1];
+        if (y % 2 == 0) plant.edge(v, w, two_way); else plant.edge(w, v, two_way);
+      }
+      if (y + 1 < height && id[(y + 1) * width + x] >= 0) {  // along the column
+        const int w = id[(y + 1) * width + x];
+        if (x % 2 == 0) plant.edge(w, v, two_way); else plant.edge(v, w, two_way);
+      }
+    }
+}
+
 struct Family {
   const char* name;
   void (*build)(PlantBuilder&, const GenerateOptions&, Rng&);
@@ -308,6 +344,7 @@ const std::vector<Family>& families() {
       {"fishbone", fishbone, 6, 3, 2, 0, 1, 1, 1},
       {"sorting", sorting, 6, 6, 3, 0, 2, 3, 3},
       {"random", random_mix, 5, 5, 3, 12, 2, 2, 2},
+      {"kiva", kiva, 3, 8, 10, 0, 1, 1, 1},
   };
   return table;
 }
@@ -337,9 +374,10 @@ GenerateOptions checked_generate_options(GenerateOptions o) {
   if (o.width == 0) o.width = f.width;
   if (o.height == 0) o.height = f.height;
   if (o.spacing == 0) o.spacing = f.spacing;
-  check_range("--width", o.width, f.min_width, 60);
-  check_range("--height", o.height, f.min_height, 60);
-  check_range("--spacing", o.spacing, f.min_spacing, 10);
+  const bool is_kiva = o.family == "kiva";
+  check_range("--width", o.width, f.min_width, is_kiva ? 40 : 60);
+  check_range("--height", o.height, f.min_height, is_kiva ? 80 : 60);
+  check_range("--spacing", o.spacing, f.min_spacing, is_kiva ? 20 : 10);
   const bool places_stations = f.stations > 0;
   if (o.stations != 0 && !places_stations)
     fail_input("--stations", fmt::format("the {} family places its own stations", o.family));
@@ -352,6 +390,7 @@ GenerateOptions checked_generate_options(GenerateOptions o) {
   } else if (o.cross != 1) {
     fail_input("--cross-aisles", "only the aisles family has cross aisles");
   }
+  if (o.one_way_aisles && !is_kiva) fail_input("--aisles", "only the kiva family has one-way aisles");
   if (o.ring_two_way && o.family != "aisles") fail_input("--ring", "only the aisles family has a ring");
   if (!(o.one_way_share >= 0 && o.one_way_share <= 1))
     fail_input("--one-way-share", fmt::format("must be between 0 and 1, got {}", o.one_way_share));

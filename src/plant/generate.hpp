@@ -17,6 +17,13 @@
 //             (Manhattan), induct stations as lay-bys on the west column and eject stations as
 //             lay-bys inside the grid (the parcel-sorting maps of Li et al., "Lifelong
 //             multi-agent path finding in large-scale warehouses", AAAI 2021).
+//   kiva      RHCR's kiva.map scaled: W x H shelf blocks (`spacing` shelves long, default 10) in
+//             bands of endpoint row, shelf row, endpoint row, aisle row, a 6-column margin each
+//             side; every endpoint (a cell beside a shelf) is a station; aisles two-way, or one-way
+//             alternating (`one_way_aisles`). The defaults (3 x 8) are kiva.map itself (1,278
+//             nodes, 480 stations); 12 x 32 has 14,865 nodes and 7,680 stations; 24 x 56 has
+//             48,885 nodes (Li et al., "Lifelong multi-agent path finding in large-scale
+//             warehouses", AAAI 2021).
 //   random    a W x H grid with a random share of its roads removed, each remaining road
 //             one-way (random direction) with probability `one_way_share`, else two-way;
 //             stations at random road nodes.
@@ -33,13 +40,17 @@ struct GenerateOptions {
   std::string family = "grid";
   std::uint64_t seed = 1;
   // 0 = the family's default: grid 5 x 4, aisles 8 aisles of 8 m, fishbone 6 spurs of 3 m a
-  // side, sorting 6 x 6, random 5 x 5; spacing 3 m (fishbone 2 m); 12 stations (grid, random).
-  int width = 0;    // grid/sorting/random: intersections across; aisles: aisles; fishbone: spurs a side
-  int height = 0;   // grid/sorting/random: intersections down; aisles: aisle length (m); fishbone: spur length (m)
-  int spacing = 0;  // m between intersections / aisles / spurs
+  // side, sorting 6 x 6, random 5 x 5, kiva 3 x 8; spacing 3 m (fishbone 2 m, kiva 10 m);
+  // 12 stations (grid, random).
+  int width = 0;    // grid/sorting/random: intersections across; aisles: aisles; fishbone: spurs a side;
+                    // kiva: shelf blocks across (up to 40)
+  int height = 0;   // grid/sorting/random: intersections down; aisles: aisle length (m); fishbone: spur length (m);
+                    // kiva: shelf bands down (up to 80)
+  int spacing = 0;  // m between intersections / aisles / spurs; kiva: shelf length (up to 20)
   int stations = 0; // grid, random: number of stations (the other families place their own)
   int cross = 1;    // aisles: number of cross aisles
   bool ring_two_way = false;    // aisles: two-way perimeter ring
+  bool one_way_aisles = false;  // kiva: one-way aisles
   double one_way_share = 0.5;   // random: share of one-way roads
 };
 

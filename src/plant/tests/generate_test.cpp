@@ -133,6 +133,27 @@ TEST(GeneratePlant, FamiliesHaveTheirShape) {
   EXPECT_LT(two_way_segments(mostly_one_way), mostly_one_way.num_segments());
 }
 
+TEST(GeneratePlant, KivaIsRhcrsKivaMapAndScales) {
+  GenerateOptions o;
+  o.family = "kiva";
+  const Plant kiva = generated(o);  // kiva.map: 33 x 46 cells, 240 of them shelves, 480 endpoints
+  EXPECT_EQ(kiva.num_nodes(), 33 * 46 - 240);
+  EXPECT_EQ(kiva.stations().size(), 480u);
+  EXPECT_EQ(two_way_segments(kiva), kiva.num_segments());
+  EXPECT_EQ(dead_end_tips(kiva), 0);
+  for (int s : kiva.stations()) EXPECT_LE(kiva.out_arcs(s).size(), 3u);  // a shelf beside it
+  o.width = 12;
+  o.height = 32;
+  const Plant big = generated(o);
+  EXPECT_EQ(big.num_nodes(), 14865);
+  EXPECT_EQ(big.stations().size(), 7680u);
+  o.one_way_aisles = true;
+  const Plant one_way = generated(o);
+  EXPECT_EQ(one_way.num_nodes(), 14865);
+  EXPECT_TRUE(strongly_connected(one_way));
+  EXPECT_LT(two_way_segments(one_way), one_way.num_segments() / 100);
+}
+
 TEST(GeneratePlant, BadOptionsNameTheFlag) {
   GenerateOptions o;
   o.family = "maze";
