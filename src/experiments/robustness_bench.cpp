@@ -44,7 +44,7 @@ struct Size {
 const std::map<std::string, std::vector<Size>>& family_sizes() {
   static const std::map<std::string, std::vector<Size>> table = {
       {"grid", {{4, 3}, {6, 5}}},    {"aisles", {{5, 6}, {8, 8}}},   {"fishbone", {{4, 3}, {6, 4}}},
-      {"sorting", {{4, 4}, {6, 6}}}, {"random", {{4, 4}, {6, 5}}},
+      {"sorting", {{4, 4}, {6, 6}}}, {"random", {{4, 4}, {6, 5}}},   {"kiva", {{1, 2}, {2, 2}}},
   };
   return table;
 }

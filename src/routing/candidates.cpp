@@ -4,55 +4,13 @@
 #include <functional>
 #include <limits>
 #include <queue>
-#include <set>
+#include <thread>
+
+#include "routing/guided_search.hpp"
 
 namespace agvroute {
 
 namespace {
-
-constexpr long kUnreached = std::numeric_limits<long>::max();
-
-// Dijkstra from `source` over arcs of weight 1 + extra[arc]: forwards along out-arcs, or
-// backwards along in-arcs (then dist is the distance *to* source). Stops once `stop_at` is
-// settled. Ties: first found wins, neighbours in arc order.
-struct Search {
-  std::vector<long> dist;
-  std::vector<int> via;  // arc that reached each node, -1 for the source and unreached nodes
-};
-Search dijkstra(const Plant& plant, int source, bool forward, const std::vector<long>& extra, int stop_at = -1) {
-  Search search{std::vector<long>(plant.num_nodes(), kUnreached), std::vector<int>(plant.num_nodes(), -1)};
-  using Item = std::pair<long, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  search.dist[source] = 0;
-  queue.push({0, source});
-  while (!queue.empty()) {
-    auto [d, v] = queue.top();
-    queue.pop();
-    if (d != search.dist[v]) continue;
-    if (v == stop_at) break;
-    for (int a : forward ? plant.out_arcs(v) : plant.in_arcs(v)) {
-      const int w = forward ? plant.arc(a).to : plant.arc(a).from;
-      const long nd = d + 1 + extra[a];
-      if (nd < search.dist[w]) {
-        search.dist[w] = nd;
-        search.via[w] = a;
-        queue.push({nd, w});
-      }
-    }
-  }
-  return search;
-}
-
-// Shortest path (node indices) from `from` to `goal` under per-arc weights 1 + extra[arc].
-std::vector<int> shortest_path(const Plant& plant, int from, int goal, const std::vector<long>& extra) {
-  const Search search = dijkstra(plant, from, true, extra, goal);
-  std::vector<int> path;
-  if (search.dist[goal] == kUnreached) return path;
-  for (int v = goal; v != from; v = plant.arc(search.via[v]).from) path.push_back(v);
-  path.push_back(from);
-  std::reverse(path.begin(), path.end());
-  return path;
-}
 
 // Arcs (either way) from each node to the nearest node on a two-way road; -1 if none.
 std::vector<int> arcs_to_two_way_roads(const Plant& plant) {
@@ -68,14 +26,14 @@ std::vector<int> arcs_to_two_way_roads(const Plant& plant) {
   while (!queue.empty()) {
     const int v = queue.front();
     queue.pop();
-    std::vector<int> next;
-    for (int a : plant.out_arcs(v)) next.push_back(plant.arc(a).to);
-    for (int a : plant.in_arcs(v)) next.push_back(plant.arc(a).from);
-    for (int w : next)
+    auto reach = [&](int w) {
       if (depth[w] < 0) {
         depth[w] = depth[v] + 1;
         queue.push(w);
       }
+    };
+    for (int a : plant.out_arcs(v)) reach(plant.arc(a).to);
+    for (int a : plant.in_arcs(v)) reach(plant.arc(a).from);
   }
   return depth;
 }
@@ -185,7 +143,26 @@ std::vector<int> preferred_path(const Plant& plant, const DistanceTable& distanc
 }
 
 std::vector<long> distances_to(const Plant& plant, int goal, const std::vector<long>& extra) {
-  return dijkstra(plant, goal, false, extra).dist;
+  constexpr long kUnreached = std::numeric_limits<long>::max();
+  std::vector<long> dist(plant.num_nodes(), kUnreached);
+  using Item = std::pair<long, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  dist[goal] = 0;
+  queue.push({0, goal});
+  while (!queue.empty()) {
+    auto [d, v] = queue.top();
+    queue.pop();
+    if (d != dist[v]) continue;
+    for (int a : plant.in_arcs(v)) {
+      const int w = plant.arc(a).from;
+      const long nd = d + 1 + extra[a];
+      if (nd < dist[w]) {
+        dist[w] = nd;
+        queue.push({nd, w});
+      }
+    }
+  }
+  return dist;
 }
 
 namespace {
@@ -195,22 +172,24 @@ bool contains(const std::vector<int>& values, int value) {
 }
 
 // One AGV's candidate routes under construction: distinct prefixes of the paths offered,
-// stay put first, each cut before a closed arc and never ending on a no-stop node.
+// stay put first, each cut before a closed arc and never ending on a no-stop node. A group
+// holds a few dozen short prefixes at most: a linear scan finds repeats.
 class PrefixSet {
  public:
-  PrefixSet(const Plant& plant, const AgvPlanState& agv, const std::vector<bool>& closed, bool restricted, bool aware)
-      : plant_(plant), agv_(agv), closed_(closed), restricted_(restricted), aware_(aware),
-        prefixes_{{agv.node}}, seen_{{agv.node}} {}
+  PrefixSet(const Plant& plant, const AgvPlanState& agv, const ArcSurcharges& closed, bool restricted, bool aware)
+      : plant_(plant), agv_(agv), closed_(closed), restricted_(restricted), aware_(aware), prefixes_{{agv.node}} {}
   void add(std::vector<int> path) {
     for (std::size_t s = 0; restricted_ && s + 1 < path.size(); ++s)
-      if (closed_[plant_.arc_between(path[s], path[s + 1])]) {
+      if (closed_.extra(plant_.arc_between(path[s], path[s + 1])) > 0) {
         path.resize(s + 1);
         break;
       }
     for (std::size_t len = 2; len <= path.size(); ++len) {
-      std::vector<int> prefix(path.begin(), path.begin() + len);
-      if (aware_ && contains(agv_.restrictions.no_stop, prefix.back())) continue;
-      if (seen_.insert(prefix).second) prefixes_.push_back(std::move(prefix));
+      if (aware_ && contains(agv_.restrictions.no_stop, path[len - 1])) continue;
+      const bool seen = std::any_of(prefixes_.begin(), prefixes_.end(), [&](const std::vector<int>& p) {
+        return p.size() == len && std::equal(p.begin(), p.end(), path.begin());
+      });
+      if (!seen) prefixes_.emplace_back(path.begin(), path.begin() + len);
     }
   }
   std::vector<std::vector<int>>& prefixes() { return prefixes_; }
@@ -218,47 +197,50 @@ class PrefixSet {
  private:
   const Plant& plant_;
   const AgvPlanState& agv_;
-  const std::vector<bool>& closed_;
+  const ArcSurcharges& closed_;  // closed arcs carry a (huge) extra weight
   bool restricted_, aware_;
   std::vector<std::vector<int>> prefixes_;
-  std::set<std::vector<int>> seen_;
 };
 
 // Route 1 is a shortest path to the goal; each further one a shortest path after the first H
 // arcs of those found so far had their weight raised by `penalty`. Closed arcs are taken only
-// where there is no way round (and the route is then cut before them).
-void add_goal_routes(const Plant& plant, const AgvPlanState& agv, const CandidateOptions& options,
-                     const std::vector<bool>& closed, bool restricted, bool aware, PrefixSet& routes) {
+// where there is no way round (and the route is then cut before them). The searches are
+// guided by the distance table (routing/guided_search.hpp): route 1 of an AGV without closed
+// arcs is a walk down the table.
+void add_goal_routes(const Plant& plant, const DistanceTable& distances, const AgvPlanState& agv,
+                     const CandidateOptions& options, const std::vector<RouteRestrictions::ClosedArc>& closed_arcs,
+                     bool aware, ArcSurcharges& extra, PrefixSet& routes) {
   if (agv.goal < 0 || agv.goal == agv.node) return;
   const int penalty = options.overlap_penalty > 0 ? options.overlap_penalty : 2 * options.horizon;
-  std::vector<long> extra(plant.num_arcs(), 0);
-  for (int a = 0; restricted && a < plant.num_arcs(); ++a)
-    if (closed[a]) extra[a] = 1 << 20;
+  extra.clear();
+  for (const auto& c : closed_arcs) extra.raise_to(c.arc, 1 << 20);
   for (int k = 0; k < options.candidates; ++k) {
-    std::vector<int> path = shortest_path(plant, agv.node, agv.goal, extra);
+    std::vector<int> path =
+        guided_shortest_path(plant, distances, agv.node, agv.goal, extra, options.horizon + 1).nodes;
     if (path.size() < 2) break;
-    if (static_cast<int>(path.size()) > options.horizon + 1) path.resize(options.horizon + 1);
     if (aware && agv.restrictions.give_way) {  // stop short of the path to keep clear
       auto onto = std::find_if(path.begin() + 1, path.end(),
                                [&](int v) { return contains(agv.restrictions.keep_clear, v); });
       path.erase(onto, path.end());
       if (path.size() < 2) continue;
     }
-    for (std::size_t s = 0; s + 1 < path.size(); ++s) extra[plant.arc_between(path[s], path[s + 1])] += penalty;
+    for (std::size_t s = 0; s + 1 < path.size(); ++s) extra.add(plant.arc_between(path[s], path[s + 1]), penalty);
     routes.add(path);
   }
+  extra.clear();
 }
 
 // The group's costs: weight * d* (with the closed arcs priced in), idle AGVs pay per arc moved;
 // then what the restrictions add.
+// With closed arcs, d* is a guided search per route end under the surcharges.
 std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable& distances, const AgvPlanState& agv,
-                                         const CandidateOptions& options, const std::vector<long>& surcharge,
+                                         const CandidateOptions& options, const ArcSurcharges& surcharge,
                                          bool restricted, bool aware, std::vector<std::vector<int>>& prefixes) {
-  std::vector<long> constrained;
-  if (restricted && agv.goal >= 0) constrained = distances_to(plant, agv.goal, surcharge);
   auto remaining = [&](int end) -> double {
     if (agv.goal < 0) return 0;
-    return (constrained.empty() ? distances.to_station(end, agv.goal) : constrained[end]) + agv.after_goal;
+    if (!restricted) return distances.to_station(end, agv.goal) + agv.after_goal;
+    const long d = guided_shortest_path(plant, distances, end, agv.goal, surcharge, 0).length;
+    return (d < 0 ? DistanceTable::kUnreachable : d) + agv.after_goal;
   };
   const double weight = route_weight(agv, options);
   const RouteRestrictions& r = agv.restrictions;
@@ -282,36 +264,27 @@ std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable
   return group;
 }
 
-}  // namespace
-
-RoutingProblem build_problem(const Plant& plant, const DistanceTable& distances,
-                             const std::vector<AgvPlanState>& fleet, const CandidateOptions& options) {
-  RoutingProblem problem;
-  problem.horizon = options.horizon;
+// One AGV's priced candidate routes. `closed`, `surcharge` and `extra` are the caller's
+// scratch (empty on entry and on return).
+std::vector<CandidateRoute> agv_group(const Plant& plant, const DistanceTable& distances, const AgvPlanState& agv,
+                                      const CandidateOptions& options, const std::vector<int>& to_two_way,
+                                      const std::vector<bool>& occupied, ArcSurcharges& closed,
+                                      ArcSurcharges& surcharge, ArcSurcharges& extra) {
   const bool aware = options.objective == Objective::deadlock_aware;
-  std::vector<bool> occupied(plant.num_nodes(), false);
-  for (const AgvPlanState& agv : fleet) occupied[agv.node] = true;
-  const std::vector<int> to_two_way = aware ? arcs_to_two_way_roads(plant) : std::vector<int>();
-  std::vector<bool> closed(plant.num_arcs(), false);
-  std::vector<long> surcharge(plant.num_arcs(), 0);
-  for (std::size_t i = 0; i < fleet.size(); ++i) {
-    const AgvPlanState& agv = fleet[i];
-    const RouteRestrictions& r = agv.restrictions;
-    problem.agv_ids.push_back(static_cast<int>(i));
-    const bool restricted = aware && !r.closed_arcs.empty();
-    std::fill(closed.begin(), closed.end(), false);
-    std::fill(surcharge.begin(), surcharge.end(), 0);
-    for (const auto& c : restricted ? r.closed_arcs : std::vector<RouteRestrictions::ClosedArc>{}) {
-      closed[c.arc] = true;
-      surcharge[c.arc] = std::max(surcharge[c.arc], c.surcharge);
-    }
-    PrefixSet routes(plant, agv, closed, restricted, aware);
-    if (aware && r.immobile) {  // broken down: it stays where it is
-      problem.routes.push_back(
-          priced_group(plant, distances, agv, options, surcharge, restricted, aware, routes.prefixes()));
-      continue;
-    }
-    add_goal_routes(plant, agv, options, closed, restricted, aware, routes);
+  const RouteRestrictions& r = agv.restrictions;
+  const bool restricted = aware && !r.closed_arcs.empty();
+  const std::vector<RouteRestrictions::ClosedArc> none;
+  const auto& closed_arcs = restricted ? r.closed_arcs : none;
+  for (const auto& c : closed_arcs) {
+    closed.raise_to(c.arc, 1);
+    surcharge.raise_to(c.arc, c.surcharge);
+  }
+  PrefixSet routes(plant, agv, closed, restricted, aware);
+  std::vector<CandidateRoute> group;
+  if (aware && r.immobile) {  // broken down: it stays where it is
+    group = priced_group(plant, distances, agv, options, surcharge, restricted, aware, routes.prefixes());
+  } else {
+    add_goal_routes(plant, distances, agv, options, closed_arcs, aware, extra, routes);
     // Evasion and siding routes only where roads are two-way: on one-way roads nobody meets
     // head-on, and there the extra routes only cost tasks (docs/deadlocks.md).
     const bool near_two_way = aware && to_two_way[agv.node] >= 0 && to_two_way[agv.node] <= options.horizon;
@@ -324,8 +297,40 @@ RoutingProblem build_problem(const Plant& plant, const DistanceTable& distances,
     const bool needs_a_way_out = agv.goal >= 0 ? agv.blocked || agv.stall_periods > 0 : agv.in_the_way;
     if (near_two_way && options.evasion_routes && needs_a_way_out)
       for (const auto& path : evasion_paths(plant, distances, agv, occupied, options.horizon)) routes.add(path);
-    problem.routes.push_back(
-        priced_group(plant, distances, agv, options, surcharge, restricted, aware, routes.prefixes()));
+    group = priced_group(plant, distances, agv, options, surcharge, restricted, aware, routes.prefixes());
+  }
+  closed.clear();
+  surcharge.clear();
+  return group;
+}
+
+}  // namespace
+
+RoutingProblem build_problem(const Plant& plant, const DistanceTable& distances,
+                             const std::vector<AgvPlanState>& fleet, const CandidateOptions& options) {
+  RoutingProblem problem;
+  problem.horizon = options.horizon;
+  const bool aware = options.objective == Objective::deadlock_aware;
+  std::vector<bool> occupied(plant.num_nodes(), false);
+  for (const AgvPlanState& agv : fleet) occupied[agv.node] = true;
+  const std::vector<int> to_two_way = aware ? arcs_to_two_way_roads(plant) : std::vector<int>();
+  const int n = static_cast<int>(fleet.size());
+  problem.routes.resize(n);
+  for (int i = 0; i < n; ++i) problem.agv_ids.push_back(i);
+  // Every AGV's group depends on the fleet alone, so any split over threads gives the same problem.
+  auto build_range = [&](int begin, int end) {
+    ArcSurcharges closed(plant.num_arcs()), surcharge(plant.num_arcs()), extra(plant.num_arcs());
+    for (int i = begin; i < end; ++i)
+      problem.routes[i] =
+          agv_group(plant, distances, fleet[i], options, to_two_way, occupied, closed, surcharge, extra);
+  };
+  const int threads = std::clamp(options.threads, 1, std::max(1, n / 64));
+  if (threads == 1) {
+    build_range(0, n);
+  } else {
+    std::vector<std::thread> workers;
+    for (int t = 0; t < threads; ++t) workers.emplace_back(build_range, n * t / threads, n * (t + 1) / threads);
+    for (std::thread& w : workers) w.join();
   }
   problem.finalize();
   problem.node_ids = plant.id_table();

@@ -66,6 +66,8 @@ struct CandidateOptions {
   double idle_move_cost = 0.5;  // per arc, for an idle AGV stepping out of the way
   double yield_weight = 0.05;   // w_i of an AGV that gives way: any progress of the other outweighs its detour
   double in_the_way_cost = 1;   // added to a giving-way AGV's routes that end on the path to keep clear
+  // Threads building the AGVs' route groups; the problem does not depend on it.
+  int threads = 1;
 };
 
 // How far a siding is looked for: 4 periods' worth of arcs. The yield rule compares siding

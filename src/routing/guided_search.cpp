@@ -1,0 +1,206 @@
+#include "routing/guided_search.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace agvroute {
+
+void ArcSurcharges::add(int arc, long weight) {
+  if (weight <= 0) return;
+  if (extra_[arc] == 0) touched_.push_back(arc);
+  extra_[arc] += weight;
+}
+
+void ArcSurcharges::raise_to(int arc, long weight) {
+  if (weight <= extra_[arc]) return;
+  if (extra_[arc] == 0) touched_.push_back(arc);
+  extra_[arc] = weight;
+}
+
+void ArcSurcharges::clear() {
+  for (int a : touched_) extra_[a] = 0;
+  touched_.clear();
+}
+
+namespace {
+
+struct Item {
+  long f, g;
+  int v;
+};
+// Lower priority first for std::push_heap: least f, then deepest (largest g), then lowest node.
+bool lower_priority(const Item& a, const Item& b) {
+  if (a.f != b.f) return a.f > b.f;
+  if (a.g != b.g) return a.g < b.g;
+  return a.v > b.v;
+}
+
+// Per-thread scratch arrays, valid where their stamp is the current search's.
+struct Scratch {
+  std::vector<unsigned> seen, settled, judged;
+  std::vector<long> g;
+  std::vector<int> via, next;
+  std::vector<char> clean;
+  std::vector<Item> heap;
+  std::vector<std::pair<int, int>> stack;  // (node, next out-arc to try)
+  unsigned now = 0;
+
+  void begin(int n) {
+    if (static_cast<int>(seen.size()) != n || now == std::numeric_limits<unsigned>::max()) {
+      seen.assign(n, 0);
+      settled.assign(n, 0);
+      judged.assign(n, 0);
+      g.assign(n, 0);
+      via.assign(n, -1);
+      next.assign(n, -1);
+      clean.assign(n, 0);
+      now = 0;
+    }
+    ++now;
+    heap.clear();
+  }
+};
+
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
+// The arc the table's preferred path takes out of v (least distance, ties to the lowest node).
+int preferred_arc(const Plant& plant, const int* row, int v) {
+  int best = -1, best_to = -1;
+  for (int a : plant.out_arcs(v)) {
+    const int w = plant.arc(a).to;
+    if (best < 0 || std::pair(row[w], w) < std::pair(row[best_to], best_to)) best = a, best_to = w;
+  }
+  return best;
+}
+
+// With no extra weight: the shortest path a Dijkstra search from `from` would return (each
+// node reached from its lowest-numbered predecessor on a shortest path), found in the table's
+// shortest-path DAG from `from` alone.
+GuidedPath dag_path(const Plant& plant, const int* row, int from, int goal, int max_nodes, Scratch& s) {
+  GuidedPath result;
+  result.length = row[from];
+  s.stack.assign(1, {from, 0});
+  s.seen[from] = s.now;
+  while (!s.stack.empty()) {  // marks the DAG: nodes on some shortest path from `from` to `goal`
+    const int u = s.stack.back().first;
+    s.stack.pop_back();
+    for (int a : plant.out_arcs(u)) {
+      const int w = plant.arc(a).to;
+      if (row[w] == row[u] - 1 && s.seen[w] != s.now) {
+        s.seen[w] = s.now;
+        s.stack.push_back({w, 0});
+      }
+    }
+  }
+  std::vector<int>& nodes = result.nodes;
+  for (int w = goal; w != from;) {
+    nodes.push_back(w);
+    int pred = -1;
+    for (int a : plant.in_arcs(w)) {
+      const int u = plant.arc(a).from;
+      if (s.seen[u] == s.now && row[u] == row[w] + 1 && (pred < 0 || u < pred)) pred = u;
+    }
+    w = pred;
+  }
+  nodes.push_back(from);
+  std::reverse(nodes.begin(), nodes.end());
+  if (static_cast<int>(nodes.size()) > max_nodes) nodes.resize(std::max(max_nodes, 0));
+  return result;
+}
+
+}  // namespace
+
+GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distances, int from, int goal,
+                                const ArcSurcharges& extra, int max_nodes) {
+  GuidedPath result;
+  const int* row = distances.row(goal);
+  if (row[from] >= DistanceTable::kUnreachable) return result;
+  Scratch& s = scratch();
+  s.begin(plant.num_nodes());
+  if (extra.arcs().empty()) return dag_path(plant, row, from, goal, max_nodes, s);
+  // A node is clean when some shortest path from it (by the table) takes no dearer arc: then
+  // the table's distance is exact from there. Nodes closer to the goal than every dearer arc's
+  // tail are clean by the preferred path; the others are judged by a depth-first search of the
+  // table's shortest-path DAG, remembered for the rest of this search (next: the way on).
+  int nearest_dear = std::numeric_limits<int>::max();
+  for (int a : extra.arcs()) nearest_dear = std::min(nearest_dear, row[plant.arc(a).from]);
+  auto plainly_clean = [&](int v) { return v == goal || row[v] < nearest_dear; };
+  auto is_clean = [&](int v) {
+    if (plainly_clean(v)) return true;
+    if (s.judged[v] == s.now) return s.clean[v] != 0;
+    s.judged[v] = s.now;
+    s.clean[v] = 0;
+    s.stack.assign(1, {v, 0});
+    while (!s.stack.empty()) {
+      auto& [u, k] = s.stack.back();
+      const std::vector<int>& out = plant.out_arcs(u);
+      if (k == static_cast<int>(out.size())) {
+        s.stack.pop_back();  // stays judged not clean
+        continue;
+      }
+      const int a = out[k++];
+      const int w = plant.arc(a).to;
+      if (row[w] != row[u] - 1 || extra.extra(a) > 0) continue;
+      const bool w_clean = plainly_clean(w) || (s.judged[w] == s.now && s.clean[w]);
+      if (w_clean) {
+        s.next[u] = w;
+        for (std::size_t i = 0; i < s.stack.size(); ++i) {
+          const int x = s.stack[i].first;
+          s.clean[x] = 1;
+          if (i + 1 < s.stack.size()) s.next[x] = s.stack[i + 1].first;
+        }
+        s.stack.clear();
+        return true;
+      }
+      if (s.judged[w] == s.now) continue;
+      s.judged[w] = s.now;
+      s.clean[w] = 0;
+      s.stack.push_back({w, 0});
+    }
+    return false;
+  };
+  int end = -1;
+  s.seen[from] = s.now;
+  s.g[from] = 0;
+  s.via[from] = -1;
+  s.heap.push_back({row[from], 0, from});
+  while (!s.heap.empty()) {
+    std::pop_heap(s.heap.begin(), s.heap.end(), lower_priority);
+    const Item item = s.heap.back();
+    s.heap.pop_back();
+    const int v = item.v;
+    if (s.settled[v] == s.now || item.g != s.g[v]) continue;
+    s.settled[v] = s.now;
+    if (is_clean(v)) {
+      end = v;
+      result.length = item.g + row[v];
+      break;
+    }
+    for (int a : plant.out_arcs(v)) {
+      const int w = plant.arc(a).to;
+      if (row[w] >= DistanceTable::kUnreachable || s.settled[w] == s.now) continue;
+      const long ng = item.g + 1 + extra.extra(a);
+      if (s.seen[w] != s.now || ng < s.g[w]) {
+        s.seen[w] = s.now;
+        s.g[w] = ng;
+        s.via[w] = v;
+        s.heap.push_back({ng + row[w], ng, w});
+        std::push_heap(s.heap.begin(), s.heap.end(), lower_priority);
+      }
+    }
+  }
+  if (end < 0) return result;  // cannot happen while the table says the goal is reachable
+  for (int u = end; u >= 0; u = s.via[u]) result.nodes.push_back(u);
+  std::reverse(result.nodes.begin(), result.nodes.end());
+  if (static_cast<int>(result.nodes.size()) > max_nodes) result.nodes.resize(std::max(max_nodes, 0));
+  for (int u = end; static_cast<int>(result.nodes.size()) < max_nodes && u != goal;) {
+    u = plainly_clean(u) ? plant.arc(preferred_arc(plant, row, u)).to : s.next[u];
+    result.nodes.push_back(u);
+  }
+  return result;
+}
+
+}  // namespace agvroute

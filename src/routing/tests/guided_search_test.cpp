@@ -1,0 +1,106 @@
+#include <gtest/gtest.h>
+
+#include "plant/generate.hpp"
+#include "plant/plant.hpp"
+#include "routing/candidates.hpp"
+#include "routing/guided_search.hpp"
+#include "util/rng.hpp"
+
+using namespace agvroute;
+
+namespace {
+
+Plant random_plant(std::uint64_t seed, double one_way_share) {
+  GenerateOptions o;
+  o.family = "random";
+  o.seed = seed;
+  o.width = 6;
+  o.height = 5;
+  o.one_way_share = one_way_share;
+  return Plant::from_json(generate_plant(o), "random");
+}
+
+}  // namespace
+
+// Against a full reverse Dijkstra under the same dense weights: the guided search finds the
+// same length, and the head it returns starts an optimal path.
+TEST(GuidedSearch, LengthAndHeadAreOptimalUnderAnyExtraWeights) {
+  int searches = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Plant plant = random_plant(seed, seed % 2 ? 0.5 : 0.0);
+    const DistanceTable table(plant);
+    Rng rng(seed);
+    for (int round = 0; round < 20; ++round) {
+      ArcSurcharges extra(plant.num_arcs());
+      std::vector<long> dense(plant.num_arcs(), 0);
+      const int dear = round % 4 == 0 ? 0 : 1 + static_cast<int>(rng.below(12));
+      for (int k = 0; k < dear; ++k) {
+        const int a = static_cast<int>(rng.below(plant.num_arcs()));
+        const long w = rng.below(3) == 0 ? (1 << 20) : 1 + static_cast<long>(rng.below(8));
+        extra.add(a, w);
+        dense[a] += w;
+      }
+      const int goal = static_cast<int>(rng.below(plant.num_nodes()));
+      const std::vector<long> exact = distances_to(plant, goal, dense);
+      for (int from = 0; from < plant.num_nodes(); from += 3) {
+        const GuidedPath path = guided_shortest_path(plant, table, from, goal, extra, 4);
+        ASSERT_EQ(path.length, exact[from]) << "seed " << seed << " round " << round << " from " << from;
+        ASSERT_FALSE(path.nodes.empty());
+        EXPECT_EQ(path.nodes.front(), from);
+        long walked = 0;
+        for (std::size_t s = 0; s + 1 < path.nodes.size(); ++s)
+          walked += 1 + dense[plant.arc_between(path.nodes[s], path.nodes[s + 1])];
+        EXPECT_EQ(walked + exact[path.nodes.back()], exact[from]);
+        EXPECT_TRUE(path.nodes.size() == 4 || path.nodes.back() == goal);  // cut at 4 nodes, or there
+        ++searches;
+      }
+    }
+  }
+  EXPECT_GT(searches, 1000);
+}
+
+// Without extra weight the path is the one Dijkstra returns: every node reached from its
+// lowest-numbered predecessor on a shortest path.
+TEST(GuidedSearch, PlainPathTakesTheLowestNumberedPredecessors) {
+  const Plant plant = random_plant(3, 0.3);
+  const DistanceTable table(plant);
+  const ArcSurcharges none(plant.num_arcs());
+  for (int goal = 0; goal < plant.num_nodes(); goal += 5)
+    for (int from = 0; from < plant.num_nodes(); from += 2) {
+      const GuidedPath path = guided_shortest_path(plant, table, from, goal, none, plant.num_nodes());
+      ASSERT_EQ(path.length, table.distance(from, goal));
+      ASSERT_EQ(static_cast<long>(path.nodes.size()), path.length + 1);
+      for (std::size_t k = 1; k < path.nodes.size(); ++k) {
+        const int w = path.nodes[k];
+        for (int a : plant.in_arcs(w)) {  // no lower-numbered node is as close to `from` on a shortest path
+          const int u = plant.arc(a).from;
+          if (u < path.nodes[k - 1] && table.distance(from, u) == static_cast<int>(k) - 1) {
+            EXPECT_NE(table.distance(u, goal), table.distance(w, goal) + 1) << from << " -> " << goal;
+          }
+        }
+      }
+    }
+}
+
+TEST(BuildProblem, SameProblemOnAnyNumberOfThreads) {
+  GenerateOptions o;
+  o.family = "kiva";
+  const Plant plant = Plant::from_json(generate_plant(o), "kiva");
+  const DistanceTable table(plant);
+  Rng rng(7);
+  std::vector<AgvPlanState> fleet(400);
+  for (AgvPlanState& agv : fleet) {
+    agv.node = static_cast<int>(rng.below(plant.num_nodes()));
+    agv.goal = plant.stations()[rng.below(plant.stations().size())];
+    agv.blocked = rng.below(3) == 0;
+    if (rng.below(4) == 0)
+      for (int k = 0; k < 5; ++k)
+        agv.restrictions.closed_arcs.push_back({static_cast<int>(rng.below(plant.num_arcs())), 6});
+  }
+  CandidateOptions options;
+  const std::string one = build_problem(plant, table, fleet, options).to_json().dump();
+  for (int threads : {2, 3, 8}) {
+    options.threads = threads;
+    EXPECT_EQ(build_problem(plant, table, fleet, options).to_json().dump(), one) << threads << " threads";
+  }
+}
