@@ -236,10 +236,17 @@ void add_goal_routes(const Plant& plant, const DistanceTable& distances, const A
 std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable& distances, const AgvPlanState& agv,
                                          const CandidateOptions& options, const ArcSurcharges& surcharge,
                                          bool restricted, bool aware, std::vector<std::vector<int>>& prefixes) {
+  std::vector<long> constrained;  // d* at each prefix's end with the closed arcs priced in
+  if (restricted && agv.goal >= 0) {
+    std::vector<int> ends;
+    for (const auto& prefix : prefixes) ends.push_back(prefix.back());
+    constrained = guided_distances(plant, distances, ends, agv.goal, surcharge);
+  }
+  std::size_t next_end = 0;
   auto remaining = [&](int end) -> double {
     if (agv.goal < 0) return 0;
     if (!restricted) return distances.to_station(end, agv.goal) + agv.after_goal;
-    const long d = guided_shortest_path(plant, distances, end, agv.goal, surcharge, 0).length;
+    const long d = constrained[next_end++];
     return (d < 0 ? DistanceTable::kUnreachable : d) + agv.after_goal;
   };
   const double weight = route_weight(agv, options);

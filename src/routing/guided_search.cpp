@@ -37,19 +37,24 @@ bool lower_priority(const Item& a, const Item& b) {
 
 // Per-thread scratch arrays, valid where their stamp is the current search's.
 struct Scratch {
-  std::vector<unsigned> seen, settled, judged;
-  std::vector<long> g;
+  std::vector<unsigned> seen, settled, judged, known_at;
+  std::vector<long> g, known;  // known: exact distance to the goal, found by an earlier search of the session
   std::vector<int> via, next;
   std::vector<char> clean;
   std::vector<Item> heap;
   std::vector<std::pair<int, int>> stack;  // (node, next out-arc to try)
-  unsigned now = 0;
+  unsigned now = 0, memo = 0;  // stamps: this search; this session (same goal and weights)
 
-  void begin(int n) {
-    if (static_cast<int>(seen.size()) != n || now == std::numeric_limits<unsigned>::max()) {
+  void begin(int n, bool same_session) {
+    if (static_cast<int>(seen.size()) != n || now == std::numeric_limits<unsigned>::max() ||
+        memo == std::numeric_limits<unsigned>::max()) {
       seen.assign(n, 0);
       settled.assign(n, 0);
       judged.assign(n, 0);
+      known_at.assign(n, 0);
+      known.assign(n, 0);
+      memo = 0;
+      same_session = false;
       g.assign(n, 0);
       via.assign(n, -1);
       next.assign(n, -1);
@@ -57,6 +62,7 @@ struct Scratch {
       now = 0;
     }
     ++now;
+    if (!same_session) ++memo;
     heap.clear();
   }
 };
@@ -113,14 +119,20 @@ GuidedPath dag_path(const Plant& plant, const int* row, int from, int goal, int 
 
 }  // namespace
 
-GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distances, int from, int goal,
-                                const ArcSurcharges& extra, int max_nodes) {
+namespace {
+
+// The search; `session`: same goal and weights as the previous call on this thread, whose
+// findings (clean nodes, exact distances) then still hold.
+GuidedPath search(const Plant& plant, const DistanceTable& distances, int from, int goal, const ArcSurcharges& extra,
+                  int max_nodes, bool session) {
   GuidedPath result;
   const int* row = distances.row(goal);
   if (row[from] >= DistanceTable::kUnreachable) return result;
+  if (extra.arcs().empty() && max_nodes <= 0) return {row[from], {}};
   Scratch& s = scratch();
-  s.begin(plant.num_nodes());
+  s.begin(plant.num_nodes(), session);
   if (extra.arcs().empty()) return dag_path(plant, row, from, goal, max_nodes, s);
+  const int n = plant.num_nodes();  // heap items v >= n: reach the goal from v - n at its known distance
   // A node is clean when some shortest path from it (by the table) takes no dearer arc: then
   // the table's distance is exact from there. Nodes closer to the goal than every dearer arc's
   // tail are clean by the preferred path; the others are judged by a depth-first search of the
@@ -130,8 +142,8 @@ GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distanc
   auto plainly_clean = [&](int v) { return v == goal || row[v] < nearest_dear; };
   auto is_clean = [&](int v) {
     if (plainly_clean(v)) return true;
-    if (s.judged[v] == s.now) return s.clean[v] != 0;
-    s.judged[v] = s.now;
+    if (s.judged[v] == s.memo) return s.clean[v] != 0;
+    s.judged[v] = s.memo;
     s.clean[v] = 0;
     s.stack.assign(1, {v, 0});
     while (!s.stack.empty()) {
@@ -144,7 +156,7 @@ GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distanc
       const int a = out[k++];
       const int w = plant.arc(a).to;
       if (row[w] != row[u] - 1 || extra.extra(a) > 0) continue;
-      const bool w_clean = plainly_clean(w) || (s.judged[w] == s.now && s.clean[w]);
+      const bool w_clean = plainly_clean(w) || (s.judged[w] == s.memo && s.clean[w]);
       if (w_clean) {
         s.next[u] = w;
         for (std::size_t i = 0; i < s.stack.size(); ++i) {
@@ -155,8 +167,8 @@ GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distanc
         s.stack.clear();
         return true;
       }
-      if (s.judged[w] == s.now) continue;
-      s.judged[w] = s.now;
+      if (s.judged[w] == s.memo) continue;
+      s.judged[w] = s.memo;
       s.clean[w] = 0;
       s.stack.push_back({w, 0});
     }
@@ -171,6 +183,11 @@ GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distanc
     std::pop_heap(s.heap.begin(), s.heap.end(), lower_priority);
     const Item item = s.heap.back();
     s.heap.pop_back();
+    if (item.v >= n) {
+      end = item.v - n;
+      result.length = item.f;
+      break;
+    }
     const int v = item.v;
     if (s.settled[v] == s.now || item.g != s.g[v]) continue;
     s.settled[v] = s.now;
@@ -178,6 +195,10 @@ GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distanc
       end = v;
       result.length = item.g + row[v];
       break;
+    }
+    if (s.known_at[v] == s.memo && max_nodes == 0) {  // known from an earlier search: a way to the goal
+      s.heap.push_back({item.g + s.known[v], item.g + s.known[v], v + n});
+      std::push_heap(s.heap.begin(), s.heap.end(), lower_priority);
     }
     for (int a : plant.out_arcs(v)) {
       const int w = plant.arc(a).to;
@@ -193,6 +214,12 @@ GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distanc
     }
   }
   if (end < 0) return result;  // cannot happen while the table says the goal is reachable
+  for (int u = end; u >= 0; u = s.via[u]) {  // exact distances for the rest of the session
+    if (u == end && s.known_at[u] == s.memo) continue;
+    s.known_at[u] = s.memo;
+    s.known[u] = result.length - s.g[u];
+  }
+  if (max_nodes == 0) return result;
   for (int u = end; u >= 0; u = s.via[u]) result.nodes.push_back(u);
   std::reverse(result.nodes.begin(), result.nodes.end());
   if (static_cast<int>(result.nodes.size()) > max_nodes) result.nodes.resize(std::max(max_nodes, 0));
@@ -201,6 +228,21 @@ GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distanc
     result.nodes.push_back(u);
   }
   return result;
+}
+
+}  // namespace
+
+GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distances, int from, int goal,
+                                const ArcSurcharges& extra, int max_nodes) {
+  return search(plant, distances, from, goal, extra, max_nodes, false);
+}
+
+std::vector<long> guided_distances(const Plant& plant, const DistanceTable& distances, const std::vector<int>& from,
+                                   int goal, const ArcSurcharges& extra) {
+  std::vector<long> out;
+  for (std::size_t k = 0; k < from.size(); ++k)
+    out.push_back(search(plant, distances, from[k], goal, extra, 0, k > 0).length);
+  return out;
 }
 
 }  // namespace agvroute

@@ -42,4 +42,9 @@ struct GuidedPath {
 GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distances, int from, int goal,
                                 const ArcSurcharges& extra, int max_nodes);
 
+// The lengths of guided_shortest_path from each of `from` (-1: unreachable); the searches share
+// what they learn about the goal, so nearby starts cost little more than one.
+std::vector<long> guided_distances(const Plant& plant, const DistanceTable& distances, const std::vector<int>& from,
+                                   int goal, const ArcSurcharges& extra);
+
 }  // namespace agvroute
