@@ -35,6 +35,7 @@ void run_simulate(const SimulateFlags& flags) {
   if (!flags.tasks_file.empty()) config.tasks = load_tasks(flags.tasks_file, plant);
   config.faults = fault_config(flags.faults, plant, config.agvs);
   if (!flags.dump_dir.empty()) config.dump_problems = flags.dump_dir;
+  config.candidates.threads = flags.solver_options.threads;  // candidate routes are built on the same threads
   auto controller = make_controller(flags.solver, flags.solver_options);
   choose_start_nodes(plant, config);  // reject bad starts before anything runs
 
