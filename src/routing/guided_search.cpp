@@ -72,16 +72,6 @@ Scratch& scratch() {
   return s;
 }
 
-// The arc the table's preferred path takes out of v (least distance, ties to the lowest node).
-int preferred_arc(const Plant& plant, const int* row, int v) {
-  int best = -1, best_to = -1;
-  for (int a : plant.out_arcs(v)) {
-    const int w = plant.arc(a).to;
-    if (best < 0 || std::pair(row[w], w) < std::pair(row[best_to], best_to)) best = a, best_to = w;
-  }
-  return best;
-}
-
 // With no extra weight: the shortest path a Dijkstra search from `from` would return (each
 // node reached from its lowest-numbered predecessor on a shortest path), found in the table's
 // shortest-path DAG from `from` alone.
@@ -191,7 +181,12 @@ GuidedPath search(const Plant& plant, const DistanceTable& distances, int from, 
     const int v = item.v;
     if (s.settled[v] == s.now || item.g != s.g[v]) continue;
     s.settled[v] = s.now;
-    if (is_clean(v)) {
+    if (max_nodes > 0 && v == goal) {  // a path is wanted: settle every node with f <= L, below
+      end = v;
+      result.length = item.g;
+      break;
+    }
+    if (max_nodes == 0 && is_clean(v)) {
       end = v;
       result.length = item.g + row[v];
       break;
@@ -220,13 +215,45 @@ GuidedPath search(const Plant& plant, const DistanceTable& distances, int from, 
     s.known[u] = result.length - s.g[u];
   }
   if (max_nodes == 0) return result;
-  for (int u = end; u >= 0; u = s.via[u]) result.nodes.push_back(u);
-  std::reverse(result.nodes.begin(), result.nodes.end());
-  if (static_cast<int>(result.nodes.size()) > max_nodes) result.nodes.resize(std::max(max_nodes, 0));
-  for (int u = end; static_cast<int>(result.nodes.size()) < max_nodes && u != goal;) {
-    u = plainly_clean(u) ? plant.arc(preferred_arc(plant, row, u)).to : s.next[u];
-    result.nodes.push_back(u);
+  // The path a Dijkstra search from `from` would return: settle every node with f <= L (the
+  // nodes of every shortest path among them), then walk back from the goal, each node reached
+  // from the predecessor on a shortest path with the least distance from `from`, then the
+  // lowest number (the order in which Dijkstra settles nodes).
+  const long L = result.length;
+  while (!s.heap.empty() && s.heap.front().f <= L) {
+    std::pop_heap(s.heap.begin(), s.heap.end(), lower_priority);
+    const Item item = s.heap.back();
+    s.heap.pop_back();
+    const int v = item.v;
+    if (s.settled[v] == s.now || item.g != s.g[v]) continue;
+    s.settled[v] = s.now;
+    for (int a : plant.out_arcs(v)) {
+      const int w = plant.arc(a).to;
+      if (row[w] >= DistanceTable::kUnreachable || s.settled[w] == s.now) continue;
+      const long ng = item.g + 1 + extra.extra(a);
+      if (ng + row[w] > L) continue;
+      if (s.seen[w] != s.now || ng < s.g[w]) {
+        s.seen[w] = s.now;
+        s.g[w] = ng;
+        s.heap.push_back({ng + row[w], ng, w});
+        std::push_heap(s.heap.begin(), s.heap.end(), lower_priority);
+      }
+    }
   }
+  std::vector<int>& nodes = result.nodes;
+  for (int w = goal; w != from;) {
+    nodes.push_back(w);
+    int pred = -1;
+    for (int a : plant.in_arcs(w)) {
+      const int u = plant.arc(a).from;
+      if (s.settled[u] != s.now || s.g[u] + 1 + extra.extra(a) != s.g[w]) continue;
+      if (pred < 0 || std::pair(s.g[u], u) < std::pair(s.g[pred], pred)) pred = u;
+    }
+    w = pred;
+  }
+  nodes.push_back(from);
+  std::reverse(nodes.begin(), nodes.end());
+  if (static_cast<int>(nodes.size()) > max_nodes) nodes.resize(max_nodes);
   return result;
 }
 

@@ -1,14 +1,15 @@
 #pragma once
-// Shortest paths to a goal at nearly the cost of a table look-up. The plant's distance-to-goal
-// table (DistanceTable, one reverse search per goal, kept for the run) is an exact heuristic
-// for A* (Hart, Nilsson & Raphael 1968) while arcs only get dearer; a few arcs carry extra
-// weight (the penalty method's penalised arcs, closed arcs' surcharges). The search stops at
-// the first node it settles from which a shortest path by the table takes no dearer arc (found
-// by a depth-first search of the table's shortest-path DAG): from there the table's distance is
-// exact. With no extra weight the path is the one a Dijkstra search would return (every node
-// reached from its lowest-numbered predecessor on a shortest path), found in the table's
-// shortest-path DAG from the start: no search beyond the shortest paths themselves.
-//
+// Shortest paths to a goal guided by the plant's distance-to-goal table (DistanceTable, one
+// reverse search per goal, kept for the run): the table is an exact heuristic for A* (Hart,
+// Nilsson & Raphael 1968) while arcs only get dearer, and a few arcs carry extra weight (the
+// penalty method's penalised arcs, closed arcs' surcharges).
+//   - A path is the one a Dijkstra search from the start would return (every node reached from
+//     the predecessor on a shortest path with the least distance from the start, then the
+//     lowest number): with no extra weight it is read off the table's shortest-path DAG from
+//     the start; otherwise A* settles the nodes with f <= L (those of every shortest path) and
+//     the path is walked back from the goal.
+//   - A distance alone stops at the first node from which a shortest path by the table takes
+//     no dearer arc (a depth-first search of the table's DAG): from there the table is exact.
 // Each thread keeps its own scratch arrays, reset by generation stamps, so a search costs what
 // it visits, not the size of the plant.
 #include <vector>
