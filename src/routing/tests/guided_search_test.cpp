@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
+#include <queue>
+
 #include "plant/generate.hpp"
 #include "plant/plant.hpp"
 #include "routing/candidates.hpp"
@@ -20,7 +24,66 @@ Plant random_plant(std::uint64_t seed, double one_way_share) {
   return Plant::from_json(generate_plant(o), "random");
 }
 
+// The search the guided one replaced: Dijkstra from `from` over arcs of weight 1 + extra, ties
+// to the first found (neighbours in arc order), stopping once the goal is settled.
+std::vector<int> dijkstra_path(const Plant& plant, int from, int goal, const std::vector<long>& extra) {
+  std::vector<long> dist(plant.num_nodes(), std::numeric_limits<long>::max());
+  std::vector<int> via(plant.num_nodes(), -1);
+  using Item = std::pair<long, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  dist[from] = 0;
+  queue.push({0, from});
+  while (!queue.empty()) {
+    auto [d, v] = queue.top();
+    queue.pop();
+    if (d != dist[v]) continue;
+    if (v == goal) break;
+    for (int a : plant.out_arcs(v)) {
+      const int w = plant.arc(a).to;
+      if (d + 1 + extra[a] < dist[w]) {
+        dist[w] = d + 1 + extra[a];
+        via[w] = v;
+        queue.push({dist[w], w});
+      }
+    }
+  }
+  std::vector<int> path;
+  for (int v = goal; v != from; v = via[v]) path.push_back(v);
+  path.push_back(from);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
 }  // namespace
+
+// The routes are those of the Dijkstra search it replaced, node for node.
+TEST(GuidedSearch, SamePathsAsTheDijkstraSearch) {
+  int compared = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const Plant plant = random_plant(seed + 10, seed % 2 ? 0.4 : 0.0);
+    const DistanceTable table(plant);
+    Rng rng(seed);
+    for (int round = 0; round < 12; ++round) {
+      ArcSurcharges extra(plant.num_arcs());
+      std::vector<long> dense(plant.num_arcs(), 0);
+      for (int k = round % 3 == 0 ? 0 : 1 + static_cast<int>(rng.below(10)); k > 0; --k) {
+        const int a = static_cast<int>(rng.below(plant.num_arcs()));
+        const long w = rng.below(3) == 0 ? (1 << 20) : 1 + static_cast<long>(rng.below(6));
+        extra.add(a, w);
+        dense[a] += w;
+      }
+      const int goal = static_cast<int>(rng.below(plant.num_nodes()));
+      for (int from = 0; from < plant.num_nodes(); from += 2) {
+        const int all = plant.num_nodes() + 1;
+        EXPECT_EQ(guided_shortest_path(plant, table, from, goal, extra, all).nodes,
+                  dijkstra_path(plant, from, goal, dense))
+            << "seed " << seed << " round " << round << " from " << from << " to " << goal;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 500);
+}
 
 // Against a full reverse Dijkstra under the same dense weights: the guided search finds the
 // same length, and the head it returns starts an optimal path.
