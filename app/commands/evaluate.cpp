@@ -19,7 +19,7 @@ namespace agvroute::cli {
 namespace {
 
 struct EvaluateFlags {
-  std::string instance, samples_file, initial_state_file;
+  std::string instance, samples_file, initial_state_file, penalties = "tight";
   double time_limit_s = 10;
 };
 
@@ -57,7 +57,7 @@ void run_evaluate(const EvaluateFlags& flags) {
   SampleSet set = load_sample_set(flags.samples_file, variable_labels(problem));
   check_matches(problem, set, flags.samples_file);
   // Never trust the file's energies: every sample is judged by the instance's QUBO.
-  const EnergyCheck energies = recompute_energies(problem, set);
+  const EnergyCheck energies = recompute_energies(problem, set, penalty_scheme(flags.penalties));
   const std::vector<std::uint8_t> initial = flags.initial_state_file.empty()
                                                 ? to_variables(problem, greedy_plan(problem))
                                                 : load_initial_state(problem, flags.initial_state_file);
@@ -96,6 +96,8 @@ void add_evaluate_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--time-limit", flags->time_limit_s, "time limit of the exact solve giving E_min (s)")
       ->capture_default_str()->check(finite_number(0, kMaxTimeLimitS, true));
+  cmd->add_option("--penalties", flags->penalties, "the QUBO the samples were drawn from: tight or legacy (as exported)")
+      ->capture_default_str()->check(CLI::IsMember({"tight", "legacy"}));
   cmd->callback([flags] { run_evaluate(*flags); });
 }
 

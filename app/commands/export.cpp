@@ -26,7 +26,7 @@ std::string export_text(const RoutingProblem& problem, const ExportFlags& flags)
   if (format == "lp") return to_lp(problem);
   if (format == "mps") return write_mps(milp_model(problem));
   if (format == "dwave-params") return dwave_params(problem, flags.dwave).dump() + "\n";
-  const Qubo qubo = build_qubo(problem);
+  const Qubo qubo = build_qubo(problem, penalty_scheme(flags.dwave.penalties));
   if (format == "coo") return write_coo(qubo);
   if (format == "qbsolv") return write_qbsolv(qubo);
   if (format == "bqm-json") return bqm_json({variable_labels(problem), qubo}).dump() + "\n";
@@ -60,6 +60,9 @@ void add_export_command(CLI::App& app) {
       ->check(finite_number(0, kMaxDWaveAnnealUs, true));
   cmd->add_option("--reads", flags->dwave.reads, fmt::format("dwave-params: num_reads, 1 to {}", kMaxDWaveReads))
       ->capture_default_str()->check(whole_number(1, kMaxDWaveReads));
+  cmd->add_option("--penalties", flags->dwave.penalties,
+                  "QUBO formats and dwave-params: penalty weights, tight (per conflict component) or legacy")
+      ->capture_default_str()->check(CLI::IsMember({"tight", "legacy"}));
   cmd->callback([flags] {
     if (flags->format == "dwave-params") check_dwave_params_options(flags->dwave);
     const RoutingProblem problem = RoutingProblem::load(flags->instance);

@@ -34,7 +34,7 @@ void run_solve(const SolveFlags& flags) {
   nlohmann::json out = {{"solver", solver->name()}, {"feasible", feasible}, {"ms", ms},
                         {"assignment", outcome.assignment}, {"proven_optimal", outcome.proven_optimal}};
   out["objective"] = valid ? nlohmann::json(objective(problem, outcome.assignment)) : nlohmann::json();
-  out["energy"] = valid ? nlohmann::json(build_qubo(problem).energy(to_variables(problem, outcome.assignment)))
+  out["energy"] = valid ? nlohmann::json(build_qubo(problem, penalty_scheme(flags.options.penalties)).energy(to_variables(problem, outcome.assignment)))
                         : nlohmann::json();
   if (!outcome.note.empty()) out["note"] = outcome.note;
   if (outcome.samples) {

@@ -40,6 +40,10 @@ void add_solver_options(CLI::App& command, SolverOptions& o) {
       ->check(CLI::IsMember({"whole", "components", "components-relative"}));
   command.add_flag("--postprocess", o.postprocess,
                    "annealers: post-process every read with a one-hot descent (classical, not part of the emulation)");
+  command.add_option("--penalties", o.penalties,
+                     "annealers: QUBO penalty weights, tight (per conflict component, the smallest provable) or "
+                     "legacy (one pair for the whole problem, as before)")
+      ->capture_default_str()->check(CLI::IsMember({"tight", "legacy"}));
   command.add_flag("!--no-reinitialize-state", o.reinitialize_state,
                    "reverse annealers: each read starts from the previous read's final state");
 }
@@ -48,7 +52,7 @@ void add_solver_options(CLI::App& command, SolverOptions& o) {
 const std::vector<std::string>& solver_flag_names() {
   static const std::vector<std::string> names = {
       "--time-limit", "--reads", "--threads", "--reversal-distance", "--pause-us", "--sweeps-per-us", "--temperature-mk",
-      "--trotter", "--sweeps", "--anneal-schedule", "--submission", "--postprocess", "--no-reinitialize-state"};
+      "--trotter", "--sweeps", "--anneal-schedule", "--submission", "--postprocess", "--penalties", "--no-reinitialize-state"};
   return names;
 }
 

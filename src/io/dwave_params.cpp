@@ -51,7 +51,7 @@ json dwave_params(const RoutingProblem& problem, const DWaveParamsOptions& optio
   const bool reverse = options.mode == "reverse";
   const double total = total_of(options);
 
-  const Qubo qubo = build_qubo(problem);
+  const Qubo qubo = build_qubo(problem, penalty_scheme(options.penalties));
   const std::vector<std::string> labels = variable_labels(problem);
   json q = json::array();
   for (int v = 0; v < qubo.num_vars(); ++v) q.push_back({labels[v], labels[v], qubo.linear[v]});

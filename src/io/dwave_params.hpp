@@ -29,6 +29,7 @@ struct DWaveParamsOptions {
   double pause_us = 10;
   double total_us = 0;             // 0 = the paper's: 13.3 (reverse) or 20 (forward)
   int reads = 1000;
+  std::string penalties = "tight";  // QUBO penalty weights (routing/qubo.hpp): tight | legacy
 };
 
 inline constexpr int kMaxDWaveReads = 10'000;       // D-Wave's num_reads range: 1..10000

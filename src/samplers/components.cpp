@@ -57,15 +57,16 @@ std::vector<ProblemComponent> multi_agv_components(const RoutingProblem& problem
   return out;
 }
 
-Qubo component_qubo(const ProblemComponent& component) {
-  Qubo qubo = build_qubo(component.problem);
+Qubo component_qubo(const ProblemComponent& component, PenaltyScheme scheme) {
+  Qubo qubo = build_qubo(component.problem, scheme);
   qubo.offset += component.cost_shift;
   return qubo;
 }
 
 ComponentSampling sample_by_components(const RoutingProblem& problem, const Qubo& whole_qubo, int num_reads,
                                        const std::optional<std::vector<std::uint8_t>>& initial, std::uint64_t seed,
-                                       bool relative_costs, const ComponentSampler& sampler, int threads) {
+                                       bool relative_costs, const ComponentSampler& sampler, int threads,
+                                       PenaltyScheme scheme) {
   const int n = problem.num_vars();
   if (initial && static_cast<int>(initial->size()) != n)
     fail_input("components", fmt::format("initial_state: expected {} values, got {}", n, initial->size()));
@@ -93,7 +94,7 @@ ComponentSampling sample_by_components(const RoutingProblem& problem, const Qubo
       start.emplace(component.variables.size());
       for (std::size_t v = 0; v < component.variables.size(); ++v) (*start)[v] = (*initial)[component.variables[v]];
     }
-    sets[c] = sampler(component, component_qubo(component), start, derive_seed(seed, c), component_threads);
+    sets[c] = sampler(component, component_qubo(component, scheme), start, derive_seed(seed, c), component_threads);
   };
   // Each component's SampleSet depends only on it and its seed, so who samples it is free.
   if (threads > 1 && count >= threads)

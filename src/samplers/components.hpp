@@ -4,15 +4,17 @@
 // another AGV are independent, so the joint optimum is the union of the components' optima:
 //  - an AGV alone in its component takes its cheapest route (with an initial state: its
 //    initial route if that is one of the cheapest), no sampling needed;
-//  - every component of two or more AGVs becomes its own QUBO (default_penalties of that
-//    component alone) and is sampled with its own num_reads reads and seed
+//  - every component of two or more AGVs becomes its own QUBO (the penalties of that
+//    component alone, routing/qubo.hpp; with the tight scheme these are the weights it has in
+//    the whole problem's QUBO too) and is sampled with its own num_reads reads and seed
 //    derive_seed(seed, c), c = 0, 1, ... over the sampled components in AGV order. On a QPU
 //    this is one problem per component, each auto-scaled on its own, so a component's cost
 //    differences are measured against its own penalty scale rather than the largest one.
 //  - relative_costs (optional): each AGV's costs are taken relative to its cheapest route
 //    (d* - low_i, the constant sum_i low_i goes into the offset). Feasible energies are
-//    unchanged, but the one-hot penalty a no longer has to outweigh the absolute distance
-//    max stay_i (default_penalties), so a and b shrink to about the cost spread.
+//    unchanged; with the legacy penalties the one-hot penalty a then no longer has to outweigh
+//    the absolute distance max stay_i, so a and b shrink to about the cost spread (the tight
+//    penalties use relative costs already).
 //
 // The SampleSet of the whole problem: read k is the union of read k of every component (and
 // the singletons' routes), with energies recomputed on the whole problem's QUBO (the one the
@@ -50,9 +52,9 @@ struct ProblemComponent {
 
 // The components of two or more AGVs, in the order of conflict_components().
 std::vector<ProblemComponent> multi_agv_components(const RoutingProblem& problem, bool relative_costs);
-// The QUBO a component is sampled on: default penalties of the component, the cost shift in
-// the offset, so that a feasible energy is the component's objective.
-Qubo component_qubo(const ProblemComponent& component);
+// The QUBO a component is sampled on: the component's penalties under `scheme`, the cost shift
+// in the offset, so that a feasible energy is the component's objective.
+Qubo component_qubo(const ProblemComponent& component, PenaltyScheme scheme = PenaltyScheme::tight);
 
 // (the component, its QUBO, its part of the initial state, its seed, the threads it may use)
 // -> its SampleSet.
@@ -71,6 +73,7 @@ struct ComponentSampling {
 // each; otherwise one after the other, each with all the threads. The result is the same.
 ComponentSampling sample_by_components(const RoutingProblem& problem, const Qubo& whole_qubo, int num_reads,
                                        const std::optional<std::vector<std::uint8_t>>& initial, std::uint64_t seed,
-                                       bool relative_costs, const ComponentSampler& sampler, int threads = 1);
+                                       bool relative_costs, const ComponentSampler& sampler, int threads = 1,
+                                       PenaltyScheme scheme = PenaltyScheme::tight);
 
 }  // namespace agvroute

@@ -23,8 +23,8 @@ bool sample_is_feasible(const RoutingProblem& problem, const std::vector<std::ui
 }
 }  // namespace
 
-EnergyCheck recompute_energies(const RoutingProblem& problem, SampleSet& set) {
-  const Qubo qubo = build_qubo(problem);
+EnergyCheck recompute_energies(const RoutingProblem& problem, SampleSet& set, PenaltyScheme scheme) {
+  const Qubo qubo = build_qubo(problem, scheme);
   EnergyCheck check;
   check.offset = qubo.offset;
   std::vector<double> recomputed(set.num_rows());

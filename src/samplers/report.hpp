@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "routing/problem.hpp"
+#include "routing/qubo.hpp"
 #include "samplers/metrics.hpp"
 #include "samplers/sample_set.hpp"
 
@@ -29,9 +30,10 @@ struct EnergyCheck {
   int first_row = -1;           // the first disagreeing row, its claimed and recomputed energy
   double first_claimed = 0, first_recomputed = 0;
 };
-// Replaces every row's energy with the one the instance's QUBO gives its sample (offset
-// included), so that nothing downstream trusts the file; says what disagreed.
-EnergyCheck recompute_energies(const RoutingProblem& problem, SampleSet& set);
+// Replaces every row's energy with the one the instance's QUBO (penalties `scheme`) gives its
+// sample (offset included), so that nothing downstream trusts the file; says what disagreed.
+EnergyCheck recompute_energies(const RoutingProblem& problem, SampleSet& set,
+                               PenaltyScheme scheme = PenaltyScheme::tight);
 
 // Reads in the set whose sample is one route per AGV and collision-free.
 double feasible_share(const RoutingProblem& problem, const SampleSet& set);

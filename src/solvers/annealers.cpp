@@ -143,7 +143,8 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
   const SolverInfo& info = solver_info(name);
   AnnealerRun run;
   if (info.reverse) run.initial_state = to_variables(problem, greedy_plan(problem));
-  const Qubo qubo = build_qubo(problem);
+  const PenaltyScheme penalties = penalty_scheme(options.penalties);
+  const Qubo qubo = build_qubo(problem, penalties);
   if (submission.by_components) {
     if (!options.reinitialize_state)
       fail_input("--no-reinitialize-state", "chained reads need the whole problem, not one per component");
@@ -158,7 +159,7 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
           if (submission.polish) polish_sample_set(component.problem, part, set);
           return set;
         },
-        options.threads);
+        options.threads, penalties);
     run.samples = std::move(sampling.samples);
     run.plan = std::move(sampling.best);
   } else {
@@ -168,6 +169,7 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
   }
   run.plan_energy = qubo.energy(run.plan);
   run.samples.info["solver"] = name;
+  run.samples.info["penalties"] = penalty_scheme_name(penalties);
   return run;
 }
 
@@ -176,6 +178,7 @@ void check_annealer_options(const std::string& name, const SolverOptions& option
   if (!is_annealer(name)) fail_input("--solver", "\"" + name + "\" is not an annealing sampler");
   if (options.reads < 1) fail_input("--reads", "must be at least 1");
   if (options.threads < 1) fail_input("--threads", "must be at least 1");
+  penalty_scheme(options.penalties);
   const bool reverse = is_reverse_annealer(name);
   if (submission.by_components && !options.reinitialize_state)
     fail_input("--no-reinitialize-state", "chained reads need the whole problem, not one per component");

@@ -55,7 +55,8 @@ struct Entry {
 
 // The annealers' flags: every annealer reads the common ones, reverse ones the reverse ones.
 std::vector<std::string> annealer_flags(SamplerKind sampler, bool reverse) {
-  std::vector<std::string> flags{"--reads", "--threads", "--anneal-schedule", "--submission", "--postprocess"};
+  std::vector<std::string> flags{"--reads", "--threads", "--anneal-schedule", "--submission", "--postprocess",
+                                 "--penalties"};
   if (sampler == SamplerKind::sqa)
     flags.insert(flags.end(), {"--sweeps-per-us", "--temperature-mk", "--trotter"});
   else

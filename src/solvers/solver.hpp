@@ -29,6 +29,7 @@ struct SolverOptions {
   // "whole", "components" or "components-relative".
   std::string submission;
   bool postprocess = false;        // annealers: one-hot descent of every read (classical, not emulation)
+  std::string penalties = "tight"; // annealers: QUBO penalty weights, "tight" or "legacy" (routing/qubo.hpp)
 };
 
 struct SampleSet;  // samplers/sample_set.hpp

@@ -100,7 +100,7 @@ TEST(ComponentsSplit, ComponentsMapBackToTheWholeProblem) {
   const auto relative_components = multi_agv_components(problem, true);
   ASSERT_EQ(relative_components.size(), components.size());
   for (const auto& c : relative_components) {
-    EXPECT_LT(default_penalties(c.problem).a, default_penalties(components[&c - &relative_components[0]].problem).a);
+    EXPECT_LT(legacy_penalties(c.problem).a, legacy_penalties(components[&c - &relative_components[0]].problem).a);
     EXPECT_GT(c.cost_shift, 0);
     EXPECT_DOUBLE_EQ(*std::min_element(c.problem.cost.begin(), c.problem.cost.begin() + c.problem.group_size(0)), 0);
     const Qubo relative = component_qubo(c);
