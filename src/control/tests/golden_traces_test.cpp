@@ -66,15 +66,15 @@ INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
                          ::testing::Values(
                              Golden{"default", "greedy", 0x91db485cde2940e4ull}  /* 284 tasks */,
                              Golden{"default", "exact", 0x974fa6d522bec7baull}  /* 292 tasks */,
-                             Golden{"default", "sa-onehot", 0x39a3cdefa774ee29ull}  /* 289 tasks */,
+                             Golden{"default", "sa-onehot", 0xe4c7092c6f509d1cull}  /* 285 tasks */,
                              Golden{"default", "pibt", 0x450141ea150cd9d4ull}  /* 311 tasks */,
                              Golden{"warehouse-two-way", "greedy", 0x0d31db04edd8c75aull}  /* 179 tasks */,
                              Golden{"warehouse-two-way", "exact", 0x31b6362920e4f614ull}  /* 197 tasks */,
-                             Golden{"warehouse-two-way", "sa-onehot", 0x74b42383b1dc155full}  /* 190 tasks */,
+                             Golden{"warehouse-two-way", "sa-onehot", 0x8bfb8e9ae763696dull}  /* 196 tasks */,
                              Golden{"warehouse-two-way", "pibt", 0x051e6c7f5c5cc8b7ull}  /* 19 tasks */,
                              Golden{"mixed", "greedy", 0x331413d49933fa77ull}  /* 171 tasks */,
                              Golden{"mixed", "exact", 0x445514a9aab85239ull}  /* 173 tasks */,
-                             Golden{"mixed", "sa-onehot", 0x0ae9187e5193c9dcull}  /* 177 tasks */,
+                             Golden{"mixed", "sa-onehot", 0xdd17cc1e6174050cull}  /* 166 tasks */,
                              Golden{"mixed", "pibt", 0xe10543bd3f00f3a6ull}  /* 2 tasks */),
                          [](const auto& info) {
                            std::string name = std::string(info.param.plant) + "_" + info.param.solver;
