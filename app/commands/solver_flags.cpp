@@ -41,7 +41,7 @@ void add_solver_options(CLI::App& command, SolverOptions& o) {
   command.add_flag("--postprocess", o.postprocess,
                    "annealers: post-process every read with a one-hot descent (classical, not part of the emulation)");
   command.add_option("--penalties", o.penalties,
-                     "annealers: QUBO penalty weights, tight (per conflict component, the smallest provable) or "
+                     "annealers: QUBO penalty weights, tight (per conflict component, a = 2b = U + 1; docs/formulation.md) or "
                      "legacy (one pair for the whole problem, as before)")
       ->capture_default_str()->check(CLI::IsMember({"tight", "legacy"}));
   command.add_flag("!--no-reinitialize-state", o.reinitialize_state,
