@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "samplers/report.hpp"
 #include "samplers/sampler_common.hpp"
 #include "samplers/sparse_model.hpp"
 #include "util/errors.hpp"
@@ -112,7 +113,7 @@ ComponentSampling sample_by_components(const RoutingProblem& problem, const Qubo
       std::uint8_t* row = rows.data() + static_cast<std::size_t>(k) * n;
       for (std::size_t v = 0; v < m; ++v) row[component.variables[v]] = x[v];
     }
-    const std::uint8_t* lowest = set.row_data(set.lowest());
+    const std::uint8_t* lowest = set.row_data(lowest_feasible_row(component.problem, set));
     for (std::size_t v = 0; v < m; ++v) out.best[component.variables[v]] = lowest[v];
     wall_us += set.timing.total_wall_us;
     if (set.timing.qpu_anneal_time_per_sample_us)

@@ -19,7 +19,8 @@
 // The SampleSet of the whole problem: read k is the union of read k of every component (and
 // the singletons' routes), with energies recomputed on the whole problem's QUBO (the one the
 // caller passes), so p_s is the share of reads in which every component is at its optimum.
-// `best` joins every component's own lowest-energy sample: the plan, at least as good as any
+// `best` joins every component's own lowest-energy feasible sample (its lowest sample if none is
+// feasible, samplers/report.hpp lowest_feasible_row): the plan, at least as good as any feasible
 // read. Timing: total_wall_us sums the components' sampling times; the QPU-equivalent anneal
 // time per read is one schedule (the components anneal side by side, as in a parallel
 // embedding). Identical for any thread count if the component sampler is.

@@ -49,6 +49,13 @@ EnergyCheck recompute_energies(const RoutingProblem& problem, SampleSet& set, Pe
   return check;
 }
 
+int lowest_feasible_row(const RoutingProblem& problem, const SampleSet& set) {
+  int best = -1;
+  for (int r = 0; r < set.num_rows(); ++r)
+    if ((best < 0 || set.energies[r] < set.energies[best]) && sample_is_feasible(problem, set.sample(r))) best = r;
+  return best >= 0 ? best : set.lowest();
+}
+
 double feasible_share(const RoutingProblem& problem, const SampleSet& set) {
   std::int64_t feasible = 0;
   for (int r = 0; r < set.num_rows(); ++r)

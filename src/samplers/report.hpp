@@ -35,6 +35,10 @@ struct EnergyCheck {
 EnergyCheck recompute_energies(const RoutingProblem& problem, SampleSet& set,
                                PenaltyScheme scheme = PenaltyScheme::tight);
 
+// The lowest-energy row whose sample is one route per AGV and collision-free, or the lowest row
+// when none is (-1 for an empty set). With tight penalties an infeasible read can lie below a
+// feasible one that is not optimal, so a plan is taken from the feasible reads first.
+int lowest_feasible_row(const RoutingProblem& problem, const SampleSet& set);
 // Reads in the set whose sample is one route per AGV and collision-free.
 double feasible_share(const RoutingProblem& problem, const SampleSet& set);
 nlohmann::json sample_report(const RoutingProblem& problem, const SampleSet& set, double e_min,

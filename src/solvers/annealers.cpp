@@ -8,6 +8,7 @@
 #include "samplers/components.hpp"
 #include "samplers/onehot.hpp"
 #include "samplers/polish.hpp"
+#include "samplers/report.hpp"
 #include "samplers/sa.hpp"
 #include "samplers/sqa.hpp"
 #include "solvers/greedy.hpp"
@@ -165,7 +166,7 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
   } else {
     run.samples = sample_with(info.sampler, problem, qubo, options, seed, run.initial_state);
     if (submission.polish) polish_sample_set(problem, qubo, run.samples);
-    run.plan = run.samples.sample(run.samples.lowest());
+    run.plan = run.samples.sample(lowest_feasible_row(problem, run.samples));
   }
   run.plan_energy = qubo.energy(run.plan);
   run.samples.info["solver"] = name;

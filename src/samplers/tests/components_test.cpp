@@ -302,7 +302,8 @@ TEST(PolishDescent, PairMoveUndoesAJamThatSingleMovesCannot) {
   problem.routes = {{{{0}, 6, {10}}, {{0, 1}, 0, {30}}, {{0, 2}, 1, {40}}},
                     {{{5}, 5, {20}}, {{5, 1}, 0, {30}}}};
   problem.finalize();
-  const Qubo qubo = build_qubo(problem);
+  // The legacy weights: with the tight ones the collision {1, 1} is already below the jam.
+  const Qubo qubo = build_qubo(problem, PenaltyScheme::legacy);
   std::vector<std::uint8_t> x = to_variables(problem, {1, 0});
   for (const Assignment& single : {Assignment{0, 0}, Assignment{2, 0}, Assignment{1, 1}})
     ASSERT_GT(qubo.energy(to_variables(problem, single)), qubo.energy(x));

@@ -138,7 +138,9 @@ TEST(SamplersReverse, LargeReversalDistanceBehavesLikeForward) {
 
 TEST(SamplersReverse, ModerateReversalLeavesTheInitialStateThroughWorldlineMoves) {
   const RoutingProblem problem = random_problem(11, 6);
-  const Qubo qubo = build_qubo(problem);
+  // The legacy weights: with the tight ones a metre weighs ~30x more after auto-scaling, and
+  // local moves alone leave the all-stay start too.
+  const Qubo qubo = build_qubo(problem, PenaltyScheme::legacy);
   const std::vector<std::uint8_t> start = all_stay(problem);
   ASSERT_GT(build_qubo(problem).energy(start), enumerated_minimum(problem));  // there is somewhere better to go
   SqaRequest request;
