@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "samplers/report.hpp"
 #include "samplers/sampler_common.hpp"
 #include "samplers/sparse_model.hpp"
 #include "util/errors.hpp"
@@ -57,15 +58,16 @@ std::vector<ProblemComponent> multi_agv_components(const RoutingProblem& problem
   return out;
 }
 
-Qubo component_qubo(const ProblemComponent& component) {
-  Qubo qubo = build_qubo(component.problem);
+Qubo component_qubo(const ProblemComponent& component, PenaltyScheme scheme) {
+  Qubo qubo = build_qubo(component.problem, scheme);
   qubo.offset += component.cost_shift;
   return qubo;
 }
 
 ComponentSampling sample_by_components(const RoutingProblem& problem, const Qubo& whole_qubo, int num_reads,
                                        const std::optional<std::vector<std::uint8_t>>& initial, std::uint64_t seed,
-                                       bool relative_costs, const ComponentSampler& sampler, int threads) {
+                                       bool relative_costs, const ComponentSampler& sampler, int threads,
+                                       PenaltyScheme scheme) {
   const int n = problem.num_vars();
   if (initial && static_cast<int>(initial->size()) != n)
     fail_input("components", fmt::format("initial_state: expected {} values, got {}", n, initial->size()));
@@ -93,7 +95,7 @@ ComponentSampling sample_by_components(const RoutingProblem& problem, const Qubo
       start.emplace(component.variables.size());
       for (std::size_t v = 0; v < component.variables.size(); ++v) (*start)[v] = (*initial)[component.variables[v]];
     }
-    sets[c] = sampler(component, component_qubo(component), start, derive_seed(seed, c), component_threads);
+    sets[c] = sampler(component, component_qubo(component, scheme), start, derive_seed(seed, c), component_threads);
   };
   // Each component's SampleSet depends only on it and its seed, so who samples it is free.
   if (threads > 1 && count >= threads)
@@ -111,7 +113,7 @@ ComponentSampling sample_by_components(const RoutingProblem& problem, const Qubo
       std::uint8_t* row = rows.data() + static_cast<std::size_t>(k) * n;
       for (std::size_t v = 0; v < m; ++v) row[component.variables[v]] = x[v];
     }
-    const std::uint8_t* lowest = set.row_data(set.lowest());
+    const std::uint8_t* lowest = set.row_data(lowest_feasible_row(component.problem, set));
     for (std::size_t v = 0; v < m; ++v) out.best[component.variables[v]] = lowest[v];
     wall_us += set.timing.total_wall_us;
     if (set.timing.qpu_anneal_time_per_sample_us)

@@ -23,8 +23,8 @@ bool sample_is_feasible(const RoutingProblem& problem, const std::vector<std::ui
 }
 }  // namespace
 
-EnergyCheck recompute_energies(const RoutingProblem& problem, SampleSet& set) {
-  const Qubo qubo = build_qubo(problem);
+EnergyCheck recompute_energies(const RoutingProblem& problem, SampleSet& set, PenaltyScheme scheme) {
+  const Qubo qubo = build_qubo(problem, scheme);
   EnergyCheck check;
   check.offset = qubo.offset;
   std::vector<double> recomputed(set.num_rows());
@@ -47,6 +47,13 @@ EnergyCheck recompute_energies(const RoutingProblem& problem, SampleSet& set) {
   }
   set.energies = std::move(recomputed);
   return check;
+}
+
+int lowest_feasible_row(const RoutingProblem& problem, const SampleSet& set) {
+  int best = -1;
+  for (int r = 0; r < set.num_rows(); ++r)
+    if ((best < 0 || set.energies[r] < set.energies[best]) && sample_is_feasible(problem, set.sample(r))) best = r;
+  return best >= 0 ? best : set.lowest();
 }
 
 double feasible_share(const RoutingProblem& problem, const SampleSet& set) {

@@ -8,6 +8,7 @@
 #include "samplers/components.hpp"
 #include "samplers/onehot.hpp"
 #include "samplers/polish.hpp"
+#include "samplers/report.hpp"
 #include "samplers/sa.hpp"
 #include "samplers/sqa.hpp"
 #include "solvers/greedy.hpp"
@@ -143,7 +144,8 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
   const SolverInfo& info = solver_info(name);
   AnnealerRun run;
   if (info.reverse) run.initial_state = to_variables(problem, greedy_plan(problem));
-  const Qubo qubo = build_qubo(problem);
+  const PenaltyScheme penalties = penalty_scheme(options.penalties);
+  const Qubo qubo = build_qubo(problem, penalties);
   if (submission.by_components) {
     if (!options.reinitialize_state)
       fail_input("--no-reinitialize-state", "chained reads need the whole problem, not one per component");
@@ -158,16 +160,17 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
           if (submission.polish) polish_sample_set(component.problem, part, set);
           return set;
         },
-        options.threads);
+        options.threads, penalties);
     run.samples = std::move(sampling.samples);
     run.plan = std::move(sampling.best);
   } else {
     run.samples = sample_with(info.sampler, problem, qubo, options, seed, run.initial_state);
     if (submission.polish) polish_sample_set(problem, qubo, run.samples);
-    run.plan = run.samples.sample(run.samples.lowest());
+    run.plan = run.samples.sample(lowest_feasible_row(problem, run.samples));
   }
   run.plan_energy = qubo.energy(run.plan);
   run.samples.info["solver"] = name;
+  run.samples.info["penalties"] = penalty_scheme_name(penalties);
   return run;
 }
 
@@ -176,6 +179,7 @@ void check_annealer_options(const std::string& name, const SolverOptions& option
   if (!is_annealer(name)) fail_input("--solver", "\"" + name + "\" is not an annealing sampler");
   if (options.reads < 1) fail_input("--reads", "must be at least 1");
   if (options.threads < 1) fail_input("--threads", "must be at least 1");
+  penalty_scheme(options.penalties);
   const bool reverse = is_reverse_annealer(name);
   if (submission.by_components && !options.reinitialize_state)
     fail_input("--no-reinitialize-state", "chained reads need the whole problem, not one per component");
