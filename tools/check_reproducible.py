@@ -8,6 +8,8 @@ For each experiment it copies RESULTS_DIR/<experiment>.csv without its last N ro
 one job of every solver, i.e. the last run of `table`, the last problem of `tts`/`residual`,
 all reversal distances of the last `calibrate` problem)
 into a scratch folder, lets `AGVROUTE experiment <experiment> --out SCRATCH --seed 1` finish it
+with the scale and size flags (--quick, --reads, --runs) of the last invocation RESULTS_DIR/runs.csv
+records for that experiment
 (the CSVs are resumable, so only the dropped jobs run) and compares the recomputed rows with the
 committed ones. Columns that hold measured times (wall-clock, ms, µs per read) are skipped;
 everything else (tasks, energies, p_s, shares, QPU-equivalent TTS) must be identical.
@@ -34,6 +36,29 @@ def read_rows(path):
     return rows[0], rows[1:]
 
 
+# CSV stem -> experiment command, where they differ.
+COMMAND = {"freeze_out": "calibrate-freeze-out", "initial_states": "initial-states"}
+
+
+def recorded_flags(results, experiment):
+    """The --quick/--smoke/--reads/--runs flags of the last recorded run of `experiment`."""
+    path = os.path.join(results, "runs.csv")
+    if not os.path.exists(path):
+        return []
+    with open(path, newline="") as handle:
+        runs = [r for r in csv.DictReader(handle) if r["experiment"] == experiment]
+    if not runs:
+        return []
+    words = runs[-1]["command"].split()
+    flags = []
+    for k, word in enumerate(words):
+        if word in ("--quick", "--smoke"):
+            flags.append(word)
+        elif word in ("--reads", "--runs") and k + 1 < len(words):
+            flags += [word, words[k + 1]]
+    return flags
+
+
 def check(agvroute, results, experiment, drop, scratch):
     committed = os.path.join(results, experiment + ".csv")
     header, rows = read_rows(committed)
@@ -43,7 +68,8 @@ def check(agvroute, results, experiment, drop, scratch):
         lines = handle.read().splitlines(keepends=True)
     with open(os.path.join(scratch, experiment + ".csv"), "w", newline="") as out:
         out.writelines(lines[: len(lines) - drop])
-    run = subprocess.run([agvroute, "experiment", experiment, "--out", scratch, "--seed", "1", "--threads", "2"],
+    run = subprocess.run([agvroute, "experiment", COMMAND.get(experiment, experiment), "--out", scratch, "--seed", "1",
+                          "--threads", "2"] + recorded_flags(results, experiment),
                          capture_output=True, text=True)
     if run.returncode != 0:
         return [f"{experiment}: agvroute exited {run.returncode}: {run.stderr.strip().splitlines()[-1:]}"]
@@ -62,8 +88,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("agvroute")
     parser.add_argument("results")
-    parser.add_argument("--rows", default="table=6,tts=4,residual=3,calibrate=19")
-    parser.add_argument("--experiments", default="table,tts,residual,calibrate")
+    parser.add_argument("--rows", default="table=8,tts=5,residual=5,calibrate=19,freeze_out=10,initial_states=6")
+    parser.add_argument("--experiments", default="table,tts,residual,calibrate,freeze_out,initial_states")
     args = parser.parse_args()
     rows = {}
     for item in args.rows.split(","):

@@ -6,7 +6,8 @@
     plot_results.py --check DIR [REPORT]   exit 1 unless every table in REPORT (default DIR/report.md)
                                            matches the CSVs in DIR (e.g. docs/results docs/results.md)
 
-Reads DIR/{table,tts,residual,calibrate,schedule,runs}.csv as written by the C++ experiments.
+Reads DIR/{table,tts,residual,calibrate,schedule,freeze_out,initial_states,runs}.csv as written by the
+C++ experiments (a missing file gives an empty section).
 Every number in the report is computed here from those CSVs; --check renders the tables again
 and recomputes Table 1 independently, so a stale or hand-edited report fails.
 A file DIR/notes.md, when present, is included verbatim at the end of the discussion.
@@ -23,15 +24,19 @@ from collections import defaultdict
 # What the paper reports (Table 1 and the text of its Results).
 PAPER_TABLE = {
     "greedy": ("Greedy", 603.0, None, 98.9, None),
+    "greedy-paper": ("Greedy", 603.0, None, 98.9, None),
     "exact": ("Gurobi", 629.0, None, 97.8, None),
     "sqa-forward": ("Forward annealing", 542.1, 2.3, 84.9, 0.2),
     "sqa-reverse": ("Reverse annealing", 627.4, 1.9, 97.8, 0.1),
+    "sqa-reverse-greedy-paper": ("Reverse annealing", 627.4, 1.9, 97.8, 0.1),
 }
 SOLVER_LABEL = {
     "greedy": "greedy",
+    "greedy-paper": "greedy (paper's, literal)",
     "exact": "exact (CBC)",
     "sqa-forward": "SQA forward",
     "sqa-reverse": "SQA reverse",
+    "sqa-reverse-greedy-paper": "SQA reverse from greedy-paper",
     "sa": "SA",
     "sa-onehot": "SA one-hot",
 }
@@ -40,10 +45,20 @@ COLORS = {
     "exact": "#ff7f0e",
     "sqa-forward": "#d62728",
     "sqa-reverse": "#9467bd",
+    "greedy-paper": "#8c564b",
+    "sqa-reverse-greedy-paper": "#e377c2",
     "sa": "#1f77b4",
     "sa-onehot": "#17becf",
 }
-MARKERS = {"greedy": "o", "exact": "o", "sqa-forward": "x", "sqa-reverse": "^", "sa": "s", "sa-onehot": "D"}
+MARKERS = {"greedy": "o", "exact": "o", "sqa-forward": "x", "sqa-reverse": "^", "sa": "s", "sa-onehot": "D",
+           "greedy-paper": "v", "sqa-reverse-greedy-paper": "<"}
+# Reverse annealing's initial states (initial_states.csv).
+START_LABEL = {
+    "greedy": "greedy (ours)", "greedy-paper": "greedy (paper's)", "forward-best": "forward SQA, best read",
+    "mean-field": "naive mean field", "tap": "TAP", "sa-onehot": "SA one-hot, best read",
+}
+START_COLORS = {"greedy": "#2ca02c", "greedy-paper": "#8c564b", "forward-best": "#d62728", "mean-field": "#1f77b4",
+                "tap": "#17becf", "sa-onehot": "#ff7f0e"}
 
 
 def read_csv(directory, name):
@@ -252,7 +267,8 @@ def figure_tts(plt, directory, rows):
     fig, axes = plt.subplots(1, 2, figsize=(7.2, 3.6), sharey=True)
     exact = tts_points(rows, "exact", "time_to_optimum_wall_us")
     series = {
-        "qpu": [("sqa-reverse", "tts99_qpu_us", "SQA reverse, TTS(0.99), QPU-equivalent µs")],
+        "qpu": [("sqa-reverse", "tts99_qpu_us", "SQA reverse, TTS(0.99), QPU-equivalent µs"),
+                ("sqa-reverse-greedy-paper", "tts99_qpu_us", "SQA reverse from greedy-paper, QPU-equivalent µs")],
         "wall": [("sqa-reverse", "time_to_optimum_wall_us", "SQA reverse, TTS(0.99)"),
                  ("sa-onehot", "time_to_optimum_wall_us", "SA one-hot, TTS(0.99)"),
                  ("sa", "time_to_optimum_wall_us", "SA, TTS(0.99)")],
@@ -294,7 +310,9 @@ def figure_tts(plt, directory, rows):
 def figure_residual(plt, directory, rows):
     fig, ax = plt.subplots(figsize=(4.6, 3.0))
     any_points = False
-    for solver, label in (("sqa-reverse", "SQA reverse"), ("sqa-forward", "SQA forward"), ("greedy", "greedy plan")):
+    for solver, label in (("sqa-reverse", "SQA reverse"), ("sqa-reverse-greedy-paper", "SQA reverse from greedy-paper"),
+                          ("sqa-forward", "SQA forward"), ("greedy", "greedy plan"),
+                          ("greedy-paper", "greedy-paper plan")):
         points = residual_points(rows, solver)
         if points:
             any_points = True
@@ -347,6 +365,66 @@ def figure_calibrate(plt, directory, rows):
     ax.grid(False)
     fig.tight_layout(rect=(0, 0.12, 1, 1))
     save(fig, directory, "calibrate")
+    plt.close(fig)
+
+
+def figure_freeze_out(plt, directory, rows):
+    fig, ax = plt.subplots(figsize=(5.2, 3.2))
+    fit = freeze_out_fit(rows)
+    if fit:
+        grid, best, _ = fit
+        by = defaultdict(lambda: defaultdict(list))
+        for r in rows:
+            by[(float(r["kappa"]), float(r["sweeps_per_us"]))][float(r["r"])].append(float(r["same"]))
+        rs = sorted({float(r["r"]) for r in rows})
+        paper = {float(r["r"]): float(r["paper_same"]) for r in rows}
+        ax.plot(rs, [paper[r] for r in rs], color="black", lw=2.2, ls="--", label="paper's text (read, not data)")
+        per_us = best[1]
+        cmap = plt.get_cmap("viridis")
+        kappas = sorted(k for k, s in grid if s == per_us)
+        for i, k in enumerate(kappas):
+            curve = by[(k, per_us)]
+            ax.plot(rs, [statistics.fmean(curve[r]) for r in rs], color=cmap(i / max(1, len(kappas) - 1)),
+                    lw=2.4 if (k, per_us) == best else 1, marker="o", ms=2.5,
+                    label=f"κ = {k:g}" + (" (fit)" if (k, per_us) == best else ""))
+        ax.set_title(f"'same' share vs r, {per_us:g} sweeps/µs (the fit's)", fontsize=8.5)
+        ax.legend(fontsize=6.5, ncol=2, framealpha=0.9)
+    else:
+        empty_note(ax)
+    ax.set_xlabel("reversal distance r")
+    ax.set_ylabel("share of reads that return the start")
+    ax.set_ylim(-0.02, 1.02)
+    fig.tight_layout()
+    save(fig, directory, "freeze_out")
+    plt.close(fig)
+
+
+def figure_initial_states(plt, directory, rows):
+    fig, axes = plt.subplots(1, 2, figsize=(7.4, 3.4))
+    starts = [s for s in START_LABEL if any(r["start"] == s for r in rows)]
+    for s in starts:
+        pts = start_points(rows, s)
+        xs = [p["size"] for p in pts.values()]
+        kw = dict(color=START_COLORS[s], marker="o", ms=3.5, capsize=2.5, lw=1.1, label=START_LABEL[s])
+        axes[0].errorbar(xs, [p["residual"][0] for p in pts.values()], yerr=[p["residual"][1] or 0 for p in pts.values()], **kw)
+        tts = [(p["size"], p["tts"][0], p["tts"][1]) for p in pts.values() if p["tts"][0] is not None]
+        if tts:
+            axes[1].errorbar([t[0] for t in tts], [t[1] for t in tts], yerr=[t[2] or 0 for t in tts], **kw)
+    if starts:
+        axes[0].set_yscale("symlog", linthresh=1e-3)
+        axes[0].set_ylim(bottom=0)
+        axes[1].set_yscale("log")
+        axes[0].legend(fontsize=6.5, framealpha=0.9)
+    else:
+        empty_note(axes[0])
+    axes[0].set_title("(a) residual energy of the reverse anneal's reads", fontsize=8.5)
+    axes[0].set_ylabel(r"$(\langle E\rangle - E_{\min}) / E_{\min}$")
+    axes[1].set_title("(b) TTS(0.99), 13.3 µs per emulated read (p_s > 0 only)", fontsize=8.5)
+    axes[1].set_ylabel("QPU-equivalent µs")
+    for ax in axes:
+        ax.set_xlabel("problem size (QUBO variables)")
+    fig.tight_layout()
+    save(fig, directory, "initial_states")
     plt.close(fig)
 
 
@@ -408,6 +486,7 @@ def render_tables(directory):
     exact = tts_points(tts_rows, "exact", "time_to_optimum_wall_us")
     rev_qpu = tts_points(tts_rows, "sqa-reverse", "tts99_qpu_us")
     rev_wall = tts_points(tts_rows, "sqa-reverse", "time_to_optimum_wall_us")
+    revp_qpu = tts_points(tts_rows, "sqa-reverse-greedy-paper", "tts99_qpu_us")
     oh_wall = tts_points(tts_rows, "sa-onehot", "time_to_optimum_wall_us")
     sa_wall = tts_points(tts_rows, "sa", "time_to_optimum_wall_us")
     body = []
@@ -420,29 +499,105 @@ def render_tables(directory):
             return text + (f" (p_s=0: {p[4]}/{p[5]})" if p[4] else "")
         size = (exact.get(agvs) or rev_qpu.get(agvs))[0]
         n = (exact.get(agvs) or rev_qpu.get(agvs))[5]
-        body.append([agvs, f"{size:.1f}", n, cellof(exact), cellof(rev_qpu), cellof(rev_wall), cellof(oh_wall),
-                     cellof(sa_wall)])
+        body.append([agvs, f"{size:.1f}", n, cellof(exact), cellof(rev_qpu), cellof(revp_qpu), cellof(rev_wall),
+                     cellof(oh_wall), cellof(sa_wall)])
     reads = sorted({(r["solver"], r["reads"]) for r in tts_rows if r["reads"] != "0"})
     tables["tts"] = md_table("tts", ["AGVs", "mean size", "problems", "exact wall µs", "SQA reverse TTS QPU µs",
-                                     "SQA reverse TTS wall µs", "SA one-hot TTS wall µs", "SA TTS wall µs"], body)
+                                     "SQA reverse from greedy-paper TTS QPU µs", "SQA reverse TTS wall µs", "SA one-hot TTS wall µs", "SA TTS wall µs"], body)
     tables["tts_reads"] = [f"Reads per problem: " + ", ".join(f"{s} {n}" for s, n in reads) if reads else ""]
 
     res_rows = read_csv(directory, "residual.csv")
-    pts = {s: residual_points(res_rows, s) for s in ("greedy", "sqa-forward", "sqa-reverse")}
+    residual_solvers = ("greedy", "greedy-paper", "sqa-forward", "sqa-reverse", "sqa-reverse-greedy-paper")
+    pts = {s: residual_points(res_rows, s) for s in residual_solvers}
     body = []
     for agvs in sorted(set().union(*[set(p) for p in pts.values()])):
         some = next(p[agvs] for p in pts.values() if agvs in p)
         row = [agvs, f"{some[0]:.1f}"]
-        for s in ("greedy", "sqa-forward", "sqa-reverse"):
+        for s in residual_solvers:
             p = pts[s].get(agvs)
             row.append(f"{fmt_g(p[1])} ± {fmt_g(p[2])}" if p and p[1] is not None else "—")
         body.append(row)
-    tables["residual"] = md_table("residual", ["AGVs", "mean size", "greedy", "SQA forward", "SQA reverse"], body)
+    tables["residual"] = md_table("residual", ["AGVs", "mean size"] + [SOLVER_LABEL[s] for s in residual_solvers], body)
 
     curve = calibration_curve(read_csv(directory, "calibrate.csv"))
     body = [[f"{r:.2f}", f"{v[0]:.3f}", f"{v[1]:.3f}", f"{v[2]:.3f}", v[3]] for r, v in curve.items()]
     tables["calibrate"] = md_table("calibrate", ["r", "same", "ground", "other", "problems"], body)
+
+    fit = freeze_out_fit(read_csv(directory, "freeze_out.csv"))
+    if fit:
+        grid, best, residuals = fit
+        tables["freeze_out"] = md_table("freeze_out", ["κ", "sweeps/µs", "Σ (same − paper)² over r", "ground peak r",
+                                                       "ground share at peak", "same at r = 0.45"],
+                                        [[f"{k:g}", f"{s:g}", f"{v['sse']:.3f}", f"{v['peak'][0]:.2f}",
+                                          f"{v['peak'][1]:.4f}", f"{v['same45']:.3f}" if v['same45'] is not None
+                                          else "—"] for (k, s), v in sorted(grid.items(), key=lambda kv: (kv[0][1], kv[0][0]))])
+        tables["freeze_out_fit"] = md_table("freeze_out_fit", ["r", "same (fit)", "paper's text", "residual", "ground",
+                                                               "other"],
+                                            [[f"{r:.2f}", f"{v[0]:.3f}", f"{v[3]:.3f}", f"{v[0] - v[3]:+.3f}",
+                                              f"{v[1]:.4f}", f"{v[2]:.3f}"] for r, v in residuals.items()])
+    else:
+        tables["freeze_out"] = md_table("freeze_out", ["κ", "sweeps/µs", "Σ (same − paper)² over r"], [])
+        tables["freeze_out_fit"] = md_table("freeze_out_fit", ["r", "same (fit)", "paper's text", "residual"], [])
+
+    init_rows = read_csv(directory, "initial_states.csv")
+    starts = [s for s in START_LABEL if any(r["start"] == s for r in init_rows)]
+    points = {s: start_points(init_rows, s) for s in starts}
+    sizes = sorted({a for s in starts for a in points[s]})
+    body = []
+    for agvs in sizes:
+        some = next(points[s][agvs] for s in starts if agvs in points[s])
+        row = [agvs, f"{some['size']:.1f}", some["n"]]
+        for s in starts:
+            p = points[s].get(agvs)
+            if not p:
+                row.append("—")
+                continue
+            tts = f"{p['tts'][0]:.0f}" if p["tts"][0] is not None else "—"
+            row.append(f"{fmt_g(p['start'][0])} → {fmt_g(p['residual'][0])}; {tts}"
+                       + (f" (p_s=0: {p['zero']}/{p['n']})" if p["zero"] else ""))
+        body.append(row)
+    tables["initial_states"] = md_table("initial_states", ["AGVs", "mean size", "problems"] +
+                                        [START_LABEL[s] for s in starts], body)
     return tables
+
+
+def freeze_out_fit(rows):
+    """(grid {(kappa, per_us): {sse, peak (r, ground), same45}}, best point, {r: (same, ground, other, paper)})."""
+    if not rows:
+        return None
+    by = defaultdict(lambda: defaultdict(list))
+    for r in rows:
+        by[(float(r["kappa"]), float(r["sweeps_per_us"]))][float(r["r"])].append(r)
+    grid, curves = {}, {}
+    for point, by_r in by.items():
+        curve = {}
+        for rv in sorted(by_r):
+            rs = by_r[rv]
+            curve[rv] = tuple(statistics.fmean(float(x[k]) for x in rs) for k in ("same", "ground", "other",
+                                                                                    "paper_same"))
+        sse = sum((v[0] - v[3]) ** 2 for v in curve.values())
+        peak = max(curve, key=lambda rv: (curve[rv][1], -rv))
+        same45 = next((v[0] for rv, v in curve.items() if abs(rv - 0.45) < 1e-9), None)
+        grid[point] = dict(sse=sse, peak=(peak, curve[peak][1]), same45=same45)
+        curves[point] = curve
+    best = min(grid, key=lambda p: (grid[p]["sse"], p))
+    return grid, best, curves[best]
+
+
+def start_points(rows, start):
+    """agvs -> dict(size, n, start (mean, se) residual of the start, residual (mean, se), tts (mean, se), zero)."""
+    by = defaultdict(list)
+    for r in rows:
+        if r["start"] == start:
+            by[int(r["agvs"])].append(r)
+    out = {}
+    for agvs, rs in sorted(by.items()):
+        residual = [float(r["residual_energy"]) for r in rs if r["residual_energy"] != ""]
+        tts = [float(r["tts99_qpu_us"]) for r in rs if r["tts99_qpu_us"] not in ("", "inf")]
+        out[agvs] = dict(size=statistics.fmean(int(r["num_vars"]) for r in rs), n=len(rs),
+                         start=mean_se([float(r["start_residual"]) for r in rs]), residual=mean_se(residual),
+                         tts=mean_se(tts), zero=sum(1 for r in rs if float(r["p_s"]) == 0))
+    return out
 
 
 def agreement_lines(directory):
@@ -529,8 +684,16 @@ def agreement_lines(directory):
     curve = calibration_curve(read_csv(directory, "calibrate.csv"))
     if curve:
         peak = calibration_peak(curve)
-        lines.append(f"- Calibration: the ground-state share peaks at r = {peak:.2f} (share {curve[peak][1]:.3f}); "
-                     "paper: about 0.45.")
+        rows = read_csv(directory, "calibrate.csv")
+        reads = statistics.fmean(float(r["reads"]) for r in rows)
+        total = reads * curve[peak][3]
+        found = curve[peak][1] * total
+        if found < 10:
+            lines.append(f"- Calibration: the largest ground-state share is {curve[peak][1]:.4f} (at r = {peak:.2f}), "
+                         f"about {found:.0f} of {total:.0f} reads: too few to place a peak (paper: a peak near r = 0.45).")
+        else:
+            lines.append(f"- Calibration: the ground-state share is largest at r = {peak:.2f} (share "
+                         f"{curve[peak][1]:.3f}, about {found:.0f} of {total:.0f} reads); paper: about 0.45.")
     return lines
 
 
@@ -540,7 +703,7 @@ def runs_lines(directory):
     latest = {}
     for r in runs:
         latest[r["experiment"]] = r
-    for name in ("table", "tts", "residual", "calibrate", "schedule"):
+    for name in ("table", "tts", "residual", "calibrate", "schedule", "freeze_out", "initial_states"):
         r = latest.get(name)
         done = len(read_csv(directory, f"{name}.csv"))
         if not r:
@@ -602,6 +765,23 @@ def write_report(directory):
         "reads that returned the start (same), a ground state (ground) or another state (other). Paper: ground "
         "share peaks near r = 0.45.", ""] + tables["calibrate"] + ["",
         "![Calibration](figures/calibrate.png)", "",
+        "## The freeze-out model fitted to the paper's calibration", "",
+        "SQA reverse from the greedy plan with worldline moves attempted at min(1, κ (βA(s)/2)²) and the given "
+        "Monte-Carlo sweeps per schedule µs (docs/samplers.md), on a grid of both, on the first calibration "
+        "problems (freeze_out.csv; `agvroute experiment calibrate-freeze-out`). The target is the paper's 'same' "
+        "share *as its text states it* (the figure is not in our copy of the paper): 0.9 at r = 0.05 ('high'), "
+        "falling linearly ('gradually') to 0.1 at r = 0.45 ('small'), 0 from r = 0.55. A reading, not data; the "
+        "fit says which constants put the switch from 'same' to 'other' where the paper's text puts it.", ""] + \
+        tables["freeze_out"] + ["", "The fit (least Σ (same − paper)²) and its residuals:", ""] + \
+        tables["freeze_out_fit"] + ["", "![Freeze-out fit](figures/freeze_out.png)", "",
+        "## Reverse annealing from other initial states", "",
+        "The same reverse anneal (SQA, r = 0.45, 10 µs pause, the whole problem, same sampler seed) started from "
+        "each initial state on the same problems (initial_states.csv; `agvroute experiment initial-states`). "
+        "Forward SQA and SA one-hot starts are their lowest read; mean-field and TAP starts are each AGV's route of "
+        "largest magnetisation. Each cell: the start's own residual energy (E_start − E_min)/E_min → the mean "
+        "residual energy of the reverse anneal's reads; its TTS(0.99) in QPU-equivalent µs (13.3 µs per read, the "
+        "start's own cost not included; `p_s=0: k/n` problems with no read at the optimum, left out of the TTS).",
+        ""] + tables["initial_states"] + ["", "![Initial states](figures/initial_states.png)", "",
         "## Anneal schedules", "",
         "Forward [[0,0],[20,1]] and the paper's reverse schedule with r = 0.45 and a 10 µs pause (13.3 µs), as "
         "passed to the samplers (schedule.csv).", "", "![Schedules](figures/schedule.png)", "",
@@ -685,6 +865,8 @@ def main(argv):
     figure_residual(plt, directory, read_csv(directory, "residual.csv"))
     figure_calibrate(plt, directory, read_csv(directory, "calibrate.csv"))
     figure_schedule(plt, directory, read_csv(directory, "schedule.csv"))
+    figure_freeze_out(plt, directory, read_csv(directory, "freeze_out.csv"))
+    figure_initial_states(plt, directory, read_csv(directory, "initial_states.csv"))
     write_report(directory)
     print(f"figures in {directory}/figures, report in {directory}/report.md")
     return 0

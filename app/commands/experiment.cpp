@@ -1,4 +1,4 @@
-// `agvroute experiment table|tts|residual|calibrate|schedule|reproduce`: the paper's
+// `agvroute experiment table|tts|residual|calibrate|schedule|calibrate-freeze-out|initial-states|reproduce`: the paper's
 // experiments (src/experiments/), their figures and report (tools/plot_results.py).
 #include <cstdlib>
 #include <filesystem>
@@ -24,6 +24,7 @@ struct ExperimentFlags {
   bool quick = false, smoke = false;
   std::uint64_t seed = 1;
   int reads = 0;  // 0 = the scale's
+  int runs = 0;   // table: 0 = the scale's
   int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   std::string script;  // tools/plot_results.py; default: found beside the binary or in the working directory
 
@@ -35,6 +36,7 @@ struct ExperimentFlags {
     if (quick) command += " --quick";
     command += fmt::format(" --seed {} --threads {}", seed, threads);
     if (reads > 0) command += fmt::format(" --reads {}", reads);
+    if (runs > 0) command += fmt::format(" --runs {}", runs);
     return {out_dir, seed, threads, command, ex::scale_name(scale())};
   }
 };
@@ -43,13 +45,20 @@ void run_one(const std::string& name, const ExperimentFlags& flags) {
   std::filesystem::create_directories(flags.out_dir);
   const ex::RunContext context = flags.context(name);
   const ex::Scale scale = flags.scale();
-  fmt::print("experiment {} ({} scale) -> {}/{}.csv\n", name, ex::scale_name(scale), flags.out_dir, name);
+  const std::string csv = name == "calibrate-freeze-out" ? "freeze_out" : name == "initial-states" ? "initial_states" : name;
+  fmt::print("experiment {} ({} scale) -> {}/{}.csv\n", name, ex::scale_name(scale), flags.out_dir, csv);
   std::fflush(stdout);
-  if (name == "table") ex::run_table(ex::table_config(scale, flags.read_override()), context);
+  if (name == "table") {
+    ex::TableConfig config = ex::table_config(scale, flags.read_override());
+    if (flags.runs > 0) config.runs = flags.runs;
+    ex::run_table(config, context);
+  }
   else if (name == "tts") ex::run_tts(ex::tts_config(scale, flags.read_override()), context);
   else if (name == "residual") ex::run_residual(ex::residual_config(scale, flags.read_override()), context);
   else if (name == "calibrate") ex::run_calibrate(ex::calibrate_config(scale, flags.read_override()), context);
   else if (name == "schedule") ex::run_schedule(ex::ScheduleConfig{}, context);
+  else if (name == "calibrate-freeze-out") ex::run_freeze_out(ex::freeze_out_config(scale, flags.read_override()), context);
+  else if (name == "initial-states") ex::run_initial_states(ex::initial_states_config(scale, flags.read_override()), context);
 }
 
 std::string shell_quote(const std::string& text) {
@@ -86,13 +95,14 @@ void run_script(const ExperimentFlags& flags, const std::string& mode) {
 
 void run_reproduce(const ExperimentFlags& flags) {
   // Table 1 first: if a long run is cut short, the paper's headline comparison is there.
-  for (const std::string name : {"schedule", "table", "calibrate", "tts", "residual"}) run_one(name, flags);
+  for (const std::string name : {"schedule", "table", "calibrate", "calibrate-freeze-out", "tts", "residual", "initial-states"})
+    run_one(name, flags);
   run_script(flags, "--report");
   run_script(flags, "--check");
   std::vector<std::string> missing;
   for (const std::string& csv : ex::experiment_csv_names())
     if (!std::filesystem::exists(std::filesystem::path(flags.out_dir) / csv)) missing.push_back(csv);
-  for (const std::string stem : {"table", "tts", "residual", "calibrate", "schedule"})
+  for (const std::string stem : {"table", "tts", "residual", "calibrate", "schedule", "freeze_out", "initial_states"})
     for (const std::string ext : {".png", ".svg"})
       if (!std::filesystem::exists(std::filesystem::path(flags.out_dir) / "figures" / (stem + ext)))
         missing.push_back("figures/" + stem + ext);
@@ -114,6 +124,8 @@ void add_flags(CLI::App& cmd, ExperimentFlags& flags) {
       ->check(seed_number());
   cmd.add_option("--reads", flags.reads, "annealer reads per problem/period instead of the scale's (e.g. the paper's 1000)")
       ->check(whole_number(1, kMaxReads));
+  cmd.add_option("--runs", flags.runs, "table: runs instead of the scale's (the paper: 10)")
+      ->check(whole_number(1, 1000));
   cmd.add_option("--threads", flags.threads, "jobs run in parallel; results do not depend on it")
       ->capture_default_str()->check(whole_number(1, kMaxThreads));
 }
@@ -127,6 +139,8 @@ void add_experiment_command(CLI::App& app) {
       {"residual", "residual energy vs problem size: sqa-forward, sqa-reverse, greedy"},
       {"calibrate", "reversal-distance calibration: same / ground / other shares vs r"},
       {"schedule", "the forward and reverse anneal schedules s(t)"},
+      {"calibrate-freeze-out", "fit the freeze-out model's kappa and sweeps/us to the paper's calibration; prints the fit"},
+      {"initial-states", "reverse annealing from greedy, greedy-paper, forward's best, mean field, TAP, sa-onehot vs size"},
   };
   for (const auto& [name, help] : experiments) {
     auto flags = std::make_shared<ExperimentFlags>();

@@ -29,6 +29,10 @@ void add_solver_options(CLI::App& command, SolverOptions& o) {
       ->capture_default_str()->check(finite_number(0, 1000, true));
   command.add_option("--trotter", o.trotter_slices, fmt::format("sqa: Trotter slices P (0 = default, at most {})", kMaxTrotter))
       ->capture_default_str()->check(whole_number(0, kMaxTrotter));
+  command.add_option("--worldline-kappa", o.worldline_kappa,
+                     "sqa: kappa of the fitted freeze-out model, worldline moves attempted at "
+                     "min(1, kappa (beta A(s)/2)^2); 0 = local moves only, as OpenJij (at most 1e12)")
+      ->capture_default_str()->check(finite_number(0, 1e12));
   command.add_option("--sweeps", o.sweeps, fmt::format("sa, sa-onehot: sweeps per read (0 = default, at most {})", kMaxSweeps))
       ->capture_default_str()->check(whole_number(0, kMaxSweeps));
   command.add_option("--anneal-schedule", o.anneal_schedule,
@@ -48,7 +52,7 @@ void add_solver_options(CLI::App& command, SolverOptions& o) {
 const std::vector<std::string>& solver_flag_names() {
   static const std::vector<std::string> names = {
       "--time-limit", "--reads", "--threads", "--reversal-distance", "--pause-us", "--sweeps-per-us", "--temperature-mk",
-      "--trotter", "--sweeps", "--anneal-schedule", "--submission", "--postprocess", "--no-reinitialize-state"};
+      "--trotter", "--worldline-kappa", "--sweeps", "--anneal-schedule", "--submission", "--postprocess", "--no-reinitialize-state"};
   return names;
 }
 

@@ -155,7 +155,8 @@ CsvRow run_on_problem(const SampledProblem& sampled, const std::string& solver, 
 }
 
 std::vector<std::string> experiment_csv_names() {
-  return {"table.csv", "tts.csv", "residual.csv", "calibrate.csv", "schedule.csv"};
+  return {"table.csv", "tts.csv", "residual.csv", "calibrate.csv", "schedule.csv", "freeze_out.csv",
+          "initial_states.csv"};
 }
 
 }  // namespace agvroute::experiments

@@ -44,6 +44,10 @@ CsvRow problem_run_inputs(const SampledProblem& sampled, const std::string& solv
 CsvRow run_on_problem(const SampledProblem& sampled, const std::string& solver, int reads, double exact_time_limit_s,
                       std::uint64_t seed);
 
+// The calibration's problems: nontrivial (greedy not optimal, optimum proven) periods of a
+// greedy-controlled run of config.agvs AGVs, at least config.spacing periods apart.
+std::vector<std::pair<SampledProblem, Optimum>> calibration_problems(const CalibrateConfig& config, std::uint64_t seed);
+
 std::string optional_cell(const std::optional<double>& value);
 
 }  // namespace agvroute::experiments

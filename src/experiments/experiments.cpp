@@ -170,6 +170,26 @@ void run_residual(const ResidualConfig& config, const RunContext& context) {
                                      fmt::join(config.solvers, "+")));
 }
 
+std::vector<std::pair<SampledProblem, Optimum>> calibration_problems(const CalibrateConfig& config,
+                                                                    std::uint64_t seed) {
+  // Nontrivial problems (the greedy plan is not optimal), at least `spacing` periods apart.
+  const Plant plant = Plant::default_plant();
+  const std::vector<RoutingProblem> all =
+      problems_from_simulation(plant, config.agvs, config.max_periods, stream_seed(seed, "calibrate-set"));
+  std::vector<std::pair<SampledProblem, Optimum>> chosen;
+  for (int period = config.warmup; period < static_cast<int>(all.size()); ++period) {
+    if (static_cast<int>(chosen.size()) >= config.problems) break;
+    if (!chosen.empty() && period - chosen.back().first.period < config.spacing) continue;
+    const Optimum optimum = solve_optimum(all[period], 60);
+    const double greedy = objective(all[period], greedy_plan(all[period]));
+    if (optimum.proven && !is_at_energy(greedy, optimum.energy))
+      chosen.push_back({{config.agvs, static_cast<int>(chosen.size()), period, all[period]}, optimum});
+  }
+  if (chosen.empty())
+    fail_input("calibrate", fmt::format("no nontrivial problem in {} periods of {} AGVs", config.max_periods, config.agvs));
+  return chosen;
+}
+
 void run_calibrate(const CalibrateConfig& config, const RunContext& context) {
   check_positive(config.reads, "--reads");
   std::vector<double> r_values = config.r_values;
@@ -178,24 +198,12 @@ void run_calibrate(const CalibrateConfig& config, const RunContext& context) {
   for (double r : r_values)
     if (!(r > 0 && r < 1)) fail_input("calibrate", fmt::format("reversal distance {} is not in (0, 1)", r));
 
-  // Nontrivial problems (the greedy plan is not optimal), at least `spacing` periods apart.
-  const Plant plant = Plant::default_plant();
-  const std::vector<RoutingProblem> all =
-      problems_from_simulation(plant, config.agvs, config.max_periods, stream_seed(context.seed, "calibrate-set"));
   std::vector<SampledProblem> chosen;
   std::vector<Optimum> optima;
-  for (int period = config.warmup; period < static_cast<int>(all.size()); ++period) {
-    if (static_cast<int>(chosen.size()) >= config.problems) break;
-    if (!chosen.empty() && period - chosen.back().period < config.spacing) continue;
-    const Optimum optimum = solve_optimum(all[period], 60);
-    const double greedy = objective(all[period], greedy_plan(all[period]));
-    if (optimum.proven && !is_at_energy(greedy, optimum.energy)) {
-      chosen.push_back({config.agvs, static_cast<int>(chosen.size()), period, all[period]});
-      optima.push_back(optimum);
-    }
+  for (auto& [sampled, optimum] : calibration_problems(config, context.seed)) {
+    chosen.push_back(std::move(sampled));
+    optima.push_back(optimum);
   }
-  if (chosen.empty())
-    fail_input("calibrate", fmt::format("no nontrivial problem in {} periods of {} AGVs", config.max_periods, config.agvs));
 
   std::vector<std::pair<int, double>> jobs;
   std::vector<CsvRow> inputs;

@@ -6,6 +6,10 @@
 //   residual   residual energy (<E> - E_min) / E_min vs problem size (sqa-forward/-reverse, greedy)
 //   calibrate  reversal-distance calibration: same / ground / other shares vs r
 //   schedule   the forward and reverse anneal schedules s(t) as used
+//   freeze_out the freeze-out model's constants (kappa, sweeps/us) fitted to the paper's
+//              calibration curve as its text states it (experiments/freeze_out_fit.cpp)
+//   initial_states  reverse annealing from other starts (greedy, the paper's greedy, forward
+//              annealing's best read, naive mean field, TAP, sa-onehot) vs problem size
 // Each writes DIR/<name>.csv through run_csv_jobs (resumable, deterministic for a seed
 // whatever the thread count) and appends one line per invocation to DIR/runs.csv.
 //
@@ -46,7 +50,9 @@ struct TableConfig {
   int agvs = 20;
   int periods = 500;
   int runs = 10;
-  std::vector<std::string> solvers = {"greedy", "exact", "sqa-forward", "sqa-reverse", "sa", "sa-onehot"};
+  std::vector<std::string> solvers = {"greedy",      "greedy-paper", "exact",
+                                      "sqa-forward", "sqa-reverse",  "sqa-reverse-greedy-paper",
+                                      "sa",          "sa-onehot"};
   int reads = 1000;                // annealers, per period (the paper: 1000)
   double exact_time_limit_s = 10;  // per period
 };
@@ -65,14 +71,14 @@ struct TtsConfig {
   int sqa_reads = 10000;  // sqa-reverse (the paper: 10,000)
   int sa_reads = 10000;   // sa, sa-onehot
   double exact_time_limit_s = 120;
-  std::vector<std::string> solvers = {"exact", "sqa-reverse", "sa-onehot", "sa"};
+  std::vector<std::string> solvers = {"exact", "sqa-reverse", "sqa-reverse-greedy-paper", "sa-onehot", "sa"};
 };
 
 struct ResidualConfig {
   ProblemSetConfig problems;
   int reads = 10000;  // sqa-forward and sqa-reverse (the paper: 10,000)
   double exact_time_limit_s = 120;
-  std::vector<std::string> solvers = {"greedy", "sqa-forward", "sqa-reverse"};
+  std::vector<std::string> solvers = {"greedy", "greedy-paper", "sqa-forward", "sqa-reverse", "sqa-reverse-greedy-paper"};
 };
 
 struct CalibrateConfig {
@@ -85,6 +91,30 @@ struct CalibrateConfig {
   std::vector<double> r_values;  // empty: 0.05, 0.10, ..., 0.95
 };
 
+// The freeze-out fit: every (kappa, sweeps_per_us) of the grid runs the calibration (sqa
+// reverse from the greedy plan at each r) on the first `problems` calibration problems.
+struct FreezeOutConfig {
+  CalibrateConfig calibration;  // problems, reads, r values (empty: 0.05, 0.15, ..., 0.95)
+  std::vector<double> kappas = {1e-4, 1e-3, 1e-2, 0.1, 1, 10, 100, 1e3, 1e4};
+  std::vector<double> sweeps_per_us = {1, 5, 20};
+};
+
+// The paper's "same" share at reversal distance r as its text states it (the figure itself is
+// not in the copy of the paper we have): "high" at small r (0.9 at r = 0.05), "gradually"
+// decreasing (linear), "small" at r = 0.45 (0.1), 0 from r = 0.55 on. A reading, not data.
+double paper_same_share(double r);
+
+// Reverse annealing (sqa, the paper's schedule, the whole problem) from each start on the
+// same problems; the starts are computed on the problem itself (forward and sa-onehot with
+// `start_reads` reads, their lowest read).
+struct InitialStatesConfig {
+  ProblemSetConfig problems;
+  int reads = 100;        // reverse anneal reads per problem and start
+  int start_reads = 100;  // sqa-forward / sa-onehot reads for the start
+  double exact_time_limit_s = 60;
+  std::vector<std::string> starts = {"greedy", "greedy-paper", "forward-best", "mean-field", "tap", "sa-onehot"};
+};
+
 struct ScheduleConfig {
   double reversal_distance = 0.45;
   double pause_us = 10;
@@ -95,12 +125,18 @@ TableConfig table_config(Scale scale, std::optional<int> reads = std::nullopt);
 TtsConfig tts_config(Scale scale, std::optional<int> reads = std::nullopt);
 ResidualConfig residual_config(Scale scale, std::optional<int> reads = std::nullopt);
 CalibrateConfig calibrate_config(Scale scale, std::optional<int> reads = std::nullopt);
+FreezeOutConfig freeze_out_config(Scale scale, std::optional<int> reads = std::nullopt);
+InitialStatesConfig initial_states_config(Scale scale, std::optional<int> reads = std::nullopt);
 
 void run_table(const TableConfig& config, const RunContext& context);
 void run_tts(const TtsConfig& config, const RunContext& context);
 void run_residual(const ResidualConfig& config, const RunContext& context);
 void run_calibrate(const CalibrateConfig& config, const RunContext& context);
 void run_schedule(const ScheduleConfig& config, const RunContext& context);
+// Writes freeze_out.csv, then prints the fit (the grid point with the least squared residual
+// of the "same" share against paper_same_share) and its residuals on stdout.
+void run_freeze_out(const FreezeOutConfig& config, const RunContext& context);
+void run_initial_states(const InitialStatesConfig& config, const RunContext& context);
 
 // Problems met while the greedy controller drives `agvs` AGVs (seeded by `seed`): every
 // period's problem in order, up to `periods` periods.

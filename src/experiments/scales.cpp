@@ -91,4 +91,45 @@ CalibrateConfig calibrate_config(Scale scale, std::optional<int> reads) {
   return config;
 }
 
+FreezeOutConfig freeze_out_config(Scale scale, std::optional<int> reads) {
+  FreezeOutConfig config;
+  CalibrateConfig& cal = config.calibration;
+  switch (scale) {
+    case Scale::smoke:
+      cal.problems = 1, cal.reads = 8, cal.max_periods = 80, cal.r_values = {0.25, 0.65};
+      config.kappas = {0.1, 10}, config.sweeps_per_us = {5};
+      break;
+    case Scale::quick:
+      cal.problems = 2, cal.reads = 20, cal.max_periods = 200, cal.r_values = {0.15, 0.45, 0.75};
+      config.kappas = {0.01, 1, 100}, config.sweeps_per_us = {5};
+      break;
+    case Scale::full:
+      cal.problems = 4, cal.reads = 100;  // r = 0.05, 0.15, ..., 0.95; 9 kappas x 3 sweep rates
+      break;
+  }
+  if (reads) cal.reads = *reads;
+  return config;
+}
+
+InitialStatesConfig initial_states_config(Scale scale, std::optional<int> reads) {
+  InitialStatesConfig config;
+  ProblemSetConfig& set = config.problems;
+  switch (scale) {
+    case Scale::smoke:
+      set.fleet_sizes = {3, 8}, set.per_size = 1, set.warmup = 4, set.spacing = 2;
+      config.reads = 8, config.start_reads = 8;
+      break;
+    case Scale::quick:
+      set.fleet_sizes = {4, 12, 25}, set.per_size = 2;
+      config.reads = 30, config.start_reads = 30;
+      break;
+    case Scale::full:
+      set.fleet_sizes = {4, 12, 25, 40, 60, 80}, set.per_size = 5;  // up to about 430 variables
+      config.reads = 200, config.start_reads = 100;
+      break;
+  }
+  if (reads) config.reads = *reads;
+  return config;
+}
+
 }  // namespace agvroute::experiments

@@ -136,6 +136,8 @@ SampleSet sample_sqa(const Qubo& qubo, const SqaRequest& request) {
   if (request.trotter_slices < 2) fail_input(where, "trotter_slices: must be at least 2");
   if (!(request.temperature_mk > 0)) fail_input(where, "temperature_mk: must be positive");
   if (!(request.sweeps_per_us > 0)) fail_input(where, "sweeps_per_us: must be positive");
+  if (!(request.worldline_kappa >= 0) || !std::isfinite(request.worldline_kappa))
+    fail_input(where, "worldline_kappa: must be a finite number >= 0");
   const AnnealingFunctions& functions =
       request.functions ? *request.functions : AnnealingFunctions::advantage_system4_1();
 
@@ -150,11 +152,12 @@ SampleSet sample_sqa(const Qubo& qubo, const SqaRequest& request) {
     const double a = std::max(functions.A(s), 1e-300);
     const double tunnelling = beta * a / 2;  // beta Gamma, Gamma = A/2
     coefficients.push_back({beta * functions.B(s) / slices, -0.5 * std::log(std::tanh(beta * a / (2.0 * slices))),
-                            std::min(1.0, tunnelling * tunnelling)});
+                            std::min(1.0, request.worldline_kappa * tunnelling * tunnelling)});
   }
 
   const int n = qubo.num_vars();
   const bool chain = initial && !request.reinitialize_state;
+  const bool worldlines = request.worldline_moves && request.worldline_kappa > 0;
   const int threads = read_threads(request);
   ReadRows rows(n, request.num_reads);
   std::vector<PathIntegral> systems(threads, PathIntegral(model, slices));
@@ -168,7 +171,7 @@ SampleSet sample_sqa(const Qubo& qubo, const SqaRequest& request) {
         system.randomize(rng);
       for (const auto& c : coefficients) {
         system.local_sweep(c, rng);
-        if (request.worldline_moves) system.worldline_sweep(c, rng);
+        if (worldlines) system.worldline_sweep(c, rng);
       }
       std::uint8_t* x = rows.row(read);
       system.measure(x);
@@ -182,7 +185,8 @@ SampleSet sample_sqa(const Qubo& qubo, const SqaRequest& request) {
   info["temperature_mk"] = request.temperature_mk;
   info["sweeps_per_us"] = request.sweeps_per_us;
   info["num_sweeps"] = sweeps;
-  info["worldline_moves"] = request.worldline_moves;
+  info["worldline_moves"] = worldlines;
+  info["worldline_kappa"] = request.worldline_kappa;
   info["scale_factor"] = scale;
   return finish_sample_set(std::move(rows), wall, schedule.total_us(), std::move(info));
 }

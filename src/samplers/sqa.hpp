@@ -12,10 +12,14 @@
 // cost is the classical one at beta B/2). Local moves alone freeze where A is small, i.e.
 // near s = 1 in a reverse anneal; the worldline moves keep the state able to change there.
 // A qubit can only change through its transverse field, and the rate at which the bath
-// flips it by incoherent tunnelling goes as Gamma^2 (Fermi's golden rule, Gamma = A/2), so each
-// worldline flip is attempted with probability min(1, (beta A(s) / 2)^2): 1 early in a forward
-// anneal, ~0.016 at the paper's s = 0.55, ~1e-17 at s = 0.99. This gives the QPU's freeze-out:
-// a reverse anneal to s_min = 0.99 returns its initial state, one to s_min ~ 0.5 does not.
+// flips it scales with its transverse field, so each worldline flip is attempted with
+// probability min(1, kappa (beta A(s) / 2)^2). This is a fitted freeze-out model, not a
+// derivation: the A^2 scaling is a plausible choice (an incoherent rate ~ Gamma^2, Gamma = A/2),
+// kappa (default 1) and sweeps_per_us are free constants that together set where a reverse
+// anneal switches from returning its start to leaving it (`agvroute experiment
+// calibrate-freeze-out` fits them to the paper's calibration). With kappa = 1: 1 early in a
+// forward anneal, ~0.016 at the paper's s = 0.55, ~1e-17 at s = 0.99. kappa = 0: local moves
+// only (OpenJij's SQA), which freeze a reverse anneal wherever A is small.
 //
 // Scaling (D-Wave auto_scale): the QUBO becomes an Ising model (dimod convention) and h, J are
 // divided by max(max|h| / 4, max|J| / 1) so that h in [-4, 4], J in [-1, 1].
@@ -44,6 +48,7 @@ struct SqaRequest : SamplerRequest {
   double temperature_mk = 12;    // physical temperature
   double sweeps_per_us = 5;      // Monte-Carlo sweeps per schedule microsecond
   bool worldline_moves = true;
+  double worldline_kappa = 1;    // kappa: worldline attempts at min(1, kappa (beta A / 2)^2); 0 = none
   bool auto_scale = true;
   const AnnealingFunctions* functions = nullptr;  // nullptr: Advantage_system4.1
 };

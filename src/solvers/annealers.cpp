@@ -81,6 +81,7 @@ SampleSet sample_with(SamplerKind sampler, const RoutingProblem& problem, const 
     request.sweeps_per_us = options.sweeps_per_us > 0 ? options.sweeps_per_us : kSqaSweepsPerUs;
     request.trotter_slices = options.trotter_slices > 0 ? options.trotter_slices : kSqaTrotterSlices;
     request.temperature_mk = options.temperature_mk;
+    request.worldline_kappa = options.worldline_kappa;
     return sample_sqa(qubo, request);
   }
   if (sampler == SamplerKind::sa_onehot) {
@@ -142,7 +143,7 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
   if (!is_annealer(name)) fail_input("--solver", "\"" + name + "\" is not an annealing sampler");
   const SolverInfo& info = solver_info(name);
   AnnealerRun run;
-  if (info.reverse) run.initial_state = to_variables(problem, greedy_plan(problem));
+  if (info.reverse) run.initial_state = to_variables(problem, make_solver(info.start, {})->solve(problem, seed).assignment);
   const Qubo qubo = build_qubo(problem);
   if (submission.by_components) {
     if (!options.reinitialize_state)

@@ -11,6 +11,7 @@
 //   sqa-reverse        simulated QA from the greedy plan, the paper's reverse schedule
 //                      (r = --reversal-distance, pause --pause-us), one problem per conflict
 //                      component (samplers/components.hpp); the plan joins the components' bests
+//   sqa-reverse-greedy-paper  the same from the paper's greedy plan (solvers/greedy_paper.hpp)
 //
 // How to call without the Solver interface (for experiments):
 //   AnnealerRun run = run_annealer("sqa-reverse", problem, options, seed);

@@ -5,7 +5,7 @@
 
 namespace agvroute {
 
-Assignment greedy_plan(const RoutingProblem& problem, GreedyTieBreak tie_break) {
+Assignment greedy_plan(const RoutingProblem& problem, GreedyTieBreak tie_break, GreedyRouteOrder route_order) {
   const int n = problem.num_agvs();
   std::vector<std::vector<int>> order(n);
   for (int i = 0; i < n; ++i) {
@@ -15,6 +15,7 @@ Assignment greedy_plan(const RoutingProblem& problem, GreedyTieBreak tie_break) 
     std::iota(o.begin(), o.end(), 1);
     std::stable_sort(o.begin(), o.end(), [&](int x, int y) {
       if (routes[x].cost != routes[y].cost) return routes[x].cost < routes[y].cost;
+      if (route_order == GreedyRouteOrder::candidate_order) return false;  // stable: candidate order
       return routes[x].nodes.size() > routes[y].nodes.size();
     });
     o.push_back(0);

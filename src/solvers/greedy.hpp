@@ -23,8 +23,13 @@ namespace agvroute {
 // `higher_index_yields` is the arbitrary tie-break of a literal reading, kept so that the
 // jam it causes can be measured (docs/formulation.md, "Greedy").
 enum class GreedyTieBreak { more_routes_left_yields, higher_index_yields };
+// How routes of equal d* are ordered. `longer_route_first` is agvroute's reading (above);
+// `candidate_order` keeps them in the order the candidates were generated (the paper says
+// only "ascending orders of the remaining distance"): solvers/greedy_paper.hpp.
+enum class GreedyRouteOrder { longer_route_first, candidate_order };
 
 Assignment greedy_plan(const RoutingProblem& problem,
-                       GreedyTieBreak tie_break = GreedyTieBreak::more_routes_left_yields);
+                       GreedyTieBreak tie_break = GreedyTieBreak::more_routes_left_yields,
+                       GreedyRouteOrder route_order = GreedyRouteOrder::longer_route_first);
 
 }  // namespace agvroute

@@ -6,6 +6,7 @@
 #include "solvers/annealers.hpp"
 #include "solvers/exact.hpp"
 #include "solvers/greedy.hpp"
+#include "solvers/greedy_paper.hpp"
 #include "solvers/solver.hpp"
 #include "util/errors.hpp"
 
@@ -15,17 +16,18 @@ namespace {
 
 class GreedySolver final : public Solver {
  public:
-  GreedySolver(std::string name, GreedyTieBreak tie_break) : name_(std::move(name)), tie_break_(tie_break) {}
+  using Plan = Assignment (*)(const RoutingProblem&);
+  GreedySolver(std::string name, Plan plan) : name_(std::move(name)), plan_(plan) {}
   std::string name() const override { return name_; }
   SolveOutcome solve(const RoutingProblem& problem, std::uint64_t) override {
     SolveOutcome outcome;
-    outcome.assignment = greedy_plan(problem, tie_break_);
+    outcome.assignment = plan_(problem);
     return outcome;
   }
 
  private:
   std::string name_;
-  GreedyTieBreak tie_break_;
+  Plan plan_;
 };
 
 class ExactSolver final : public Solver {
@@ -57,15 +59,16 @@ struct Entry {
 std::vector<std::string> annealer_flags(SamplerKind sampler, bool reverse) {
   std::vector<std::string> flags{"--reads", "--threads", "--anneal-schedule", "--submission", "--postprocess"};
   if (sampler == SamplerKind::sqa)
-    flags.insert(flags.end(), {"--sweeps-per-us", "--temperature-mk", "--trotter"});
+    flags.insert(flags.end(), {"--sweeps-per-us", "--temperature-mk", "--trotter", "--worldline-kappa"});
   else
     flags.push_back("--sweeps");
   if (reverse) flags.insert(flags.end(), {"--reversal-distance", "--pause-us", "--no-reinitialize-state"});
   return flags;
 }
 
-Entry annealer(const std::string& name, SamplerKind sampler, bool reverse, bool by_components = false) {
-  SolverInfo info{name, SolverKind::annealer, sampler, reverse, by_components, annealer_flags(sampler, reverse)};
+Entry annealer(const std::string& name, SamplerKind sampler, bool reverse, bool by_components = false,
+               const std::string& start = "greedy") {
+  SolverInfo info{name, SolverKind::annealer, sampler, reverse, by_components, annealer_flags(sampler, reverse), start};
   return {info, [](const SolverInfo& i, const SolverOptions& o) { return make_annealer(i, o); }};
 }
 
@@ -74,12 +77,15 @@ const std::vector<Entry>& entries() {
   static const std::vector<Entry> table = {
       {{"greedy", SolverKind::heuristic, SamplerKind::none, false, false, {}},
        [](const SolverInfo&, const SolverOptions&) {
-         return std::make_unique<GreedySolver>("greedy", GreedyTieBreak::more_routes_left_yields);
+         return std::make_unique<GreedySolver>("greedy", [](const RoutingProblem& p) { return greedy_plan(p); });
        }},
       {{"greedy-literal", SolverKind::heuristic, SamplerKind::none, false, false, {}},
        [](const SolverInfo&, const SolverOptions&) {
-         return std::make_unique<GreedySolver>("greedy-literal", GreedyTieBreak::higher_index_yields);
+         return std::make_unique<GreedySolver>(
+             "greedy-literal", [](const RoutingProblem& p) { return greedy_plan(p, GreedyTieBreak::higher_index_yields); });
        }},
+      {{"greedy-paper", SolverKind::heuristic, SamplerKind::none, false, false, {}},
+       [](const SolverInfo&, const SolverOptions&) { return std::make_unique<GreedySolver>("greedy-paper", greedy_paper_plan); }},
       {{"exact", SolverKind::exact, SamplerKind::none, false, false, {"--time-limit"}},
        [](const SolverInfo&, const SolverOptions& o) { return std::make_unique<ExactSolver>(o.time_limit_s); }},
       annealer("sa", SamplerKind::sa, false),
@@ -88,6 +94,7 @@ const std::vector<Entry>& entries() {
       annealer("sa-onehot-reverse", SamplerKind::sa_onehot, true),
       annealer("sqa-forward", SamplerKind::sqa, false),
       annealer("sqa-reverse", SamplerKind::sqa, true, /*by_components=*/true),
+      annealer("sqa-reverse-greedy-paper", SamplerKind::sqa, true, /*by_components=*/true, "greedy-paper"),
   };
   return table;
 }

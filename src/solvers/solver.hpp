@@ -22,6 +22,7 @@ struct SolverOptions {
   double sweeps_per_us = 0;        // sqa: Monte-Carlo sweeps per schedule microsecond (0 = default)
   double temperature_mk = 12;      // sqa: physical temperature
   int trotter_slices = 0;          // sqa: P (0 = default)
+  double worldline_kappa = 1;      // sqa: worldline moves at min(1, kappa (beta A/2)^2); 0 = local moves only
   int sweeps = 0;                  // sa / sa-onehot: sweeps per read (0 = default)
   bool reinitialize_state = true;  // reverse anneal: every read starts from the initial state
   std::string anneal_schedule;     // [[t_us, s], ...] as JSON text; empty = the mode's default
@@ -59,9 +60,10 @@ struct SolverInfo {
   std::string name;
   SolverKind kind = SolverKind::heuristic;
   SamplerKind sampler = SamplerKind::none;  // annealers: the sampler (samplers/)
-  bool reverse = false;        // annealers: reverse annealing, started from the greedy plan
+  bool reverse = false;        // annealers: reverse annealing, started from `start`'s plan
   bool by_components = false;  // annealers: one problem per conflict component unless told otherwise
   std::vector<std::string> options;  // the command-line flags of SolverOptions it reads
+  std::string start = "greedy";      // reverse annealers: the heuristic whose plan they start from
   bool yields_samples() const { return kind == SolverKind::annealer; }
 };
 
