@@ -6,6 +6,7 @@
 // shares are Monte-Carlo estimates, step functions of the constants at few reads.
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <map>
 
@@ -19,10 +20,11 @@
 namespace agvroute::experiments {
 
 double paper_same_share(double r) {
-  if (r <= 0.05) return 0.9;
-  if (r <= 0.45) return 0.9 - 0.8 * (r - 0.05) / 0.40;
-  if (r >= 0.55) return 0.0;
-  return 0.1 * (0.55 - r) / 0.10;
+  double share = 0;
+  if (r <= 0.05) share = 0.9;
+  else if (r <= 0.45) share = 0.9 - 0.8 * (r - 0.05) / 0.40;
+  else if (r < 0.55) share = 0.1 * (0.55 - r) / 0.10;
+  return std::round(share * 1e9) / 1e9;  // 0.5, not 0.49999999999999994, in the CSV
 }
 
 namespace {

@@ -104,7 +104,9 @@ FreezeOutConfig freeze_out_config(Scale scale, std::optional<int> reads) {
       config.kappas = {0.01, 1, 100}, config.sweeps_per_us = {5};
       break;
     case Scale::full:
-      cal.problems = 4, cal.reads = 100;  // r = 0.05, 0.15, ..., 0.95; 9 kappas x 3 sweep rates
+      // r = 0.05, 0.15, ..., 0.95; 7 kappas x 3 sweep rates (about 3 min on 2 cores)
+      cal.problems = 3, cal.reads = 50;
+      config.kappas = {1e-3, 1e-2, 0.1, 1, 10, 100, 1e3}, config.sweeps_per_us = {2, 5, 12};
       break;
   }
   if (reads) cal.reads = *reads;

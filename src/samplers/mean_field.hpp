@@ -10,6 +10,10 @@
 // (one variable after the other, damped) while beta grows geometrically from
 // 0.1 / scale to 10 / scale, scale = max_i (|h_i| + sum_j |J_ij|): deterministic annealing.
 // The start is m_i = +-0.01 from the seed (to break the symmetry); nothing else is random.
+// Limits (measured, tests/freeze_out_test.cpp): where the one-hot penalty couples a group's
+// variables much more strongly than the costs differ, TAP's reaction term is no small
+// correction and its fixed point need not be one-hot; callers round per AGV (the route of
+// largest m_i) where they need a valid plan.
 //
 // How to call:
 //   MeanFieldRequest request;  request.tap = true;  request.seed = 7;

@@ -205,6 +205,45 @@ TEST(Experiments, CalibrationSharesSumToOneAndDependOnTheSeed) {
   fs::remove_all(b);
 }
 
+TEST(Experiments, PaperSameShareIsTheTextsReading) {
+  EXPECT_DOUBLE_EQ(paper_same_share(0.05), 0.9);
+  EXPECT_NEAR(paper_same_share(0.45), 0.1, 1e-12);
+  EXPECT_NEAR(paper_same_share(0.25), 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(paper_same_share(0.75), 0.0);
+  for (double r = 0.05; r < 0.95; r += 0.05) EXPECT_GE(paper_same_share(r), paper_same_share(r + 0.05)) << r;
+}
+
+TEST(Experiments, FreezeOutFitDoesNotDependOnTheThreadCountAndPrintsItsResiduals) {
+  const fs::path one = fresh_dir("freeze-1"), two = fresh_dir("freeze-2");
+  const FreezeOutConfig config = freeze_out_config(Scale::smoke);
+  run_freeze_out(config, {one, 1, 1, "test", "smoke"});
+  run_freeze_out(config, {two, 1, 2, "test", "smoke"});
+  EXPECT_EQ(without_wall_columns(one / "freeze_out.csv"), without_wall_columns(two / "freeze_out.csv"));
+  const auto rows = lines_of(slurp(one / "freeze_out.csv"));
+  // kappas x sweep rates x problems x r values, and the target in every row
+  EXPECT_EQ(rows.size(), 1u + config.kappas.size() * config.sweeps_per_us.size() * 1 * 2);
+  EXPECT_NE(rows[1].find(",0.5,"), std::string::npos) << rows[1];  // paper_same at r = 0.25
+  fs::remove_all(one);
+  fs::remove_all(two);
+}
+
+TEST(Experiments, InitialStatesRunEveryStartOnTheSameProblems) {
+  const fs::path dir = fresh_dir("initial-states");
+  const InitialStatesConfig config = initial_states_config(Scale::smoke);
+  run_initial_states(config, {dir, 1, 2, "test", "smoke"});
+  const auto rows = lines_of(slurp(dir / "initial_states.csv"));
+  ASSERT_EQ(rows.size(), 1u + 2 * config.starts.size());
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    std::vector<std::string> cells;
+    std::istringstream in(rows[k]);
+    for (std::string item; std::getline(in, item, ',');) cells.push_back(item);
+    EXPECT_EQ(cells[4], config.starts[(k - 1) % config.starts.size()]);
+    EXPECT_GE(std::stod(cells[11]), std::stod(cells[6]) - 1e-9) << "no read below the optimum: " << rows[k];
+    EXPECT_GE(std::stod(cells[10]), -1e-12) << "no start below the optimum: " << rows[k];
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Experiments, ScheduleCsvHoldsTheForwardAndReverseSchedules) {
   const fs::path dir = fresh_dir("schedule");
   run_schedule({0.45, 10}, {dir, 1, 1, "test", "smoke"});
@@ -235,9 +274,10 @@ TEST(ExperimentsReproduce, SmokeProducesEveryCsvFigureAndAConsistentReport) {
                                     binary, dir.string(), script, dir.string())),
             0)
       << slurp(dir / "log.txt");
-  for (const std::string csv : {"table.csv", "tts.csv", "residual.csv", "calibrate.csv", "schedule.csv", "runs.csv"})
+  for (const std::string csv : {"table.csv", "tts.csv", "residual.csv", "calibrate.csv", "schedule.csv",
+                                 "freeze_out.csv", "initial_states.csv", "runs.csv"})
     EXPECT_GT(lines_of(slurp(dir / csv)).size(), 1u) << csv;
-  for (const std::string stem : {"table", "tts", "residual", "calibrate", "schedule"})
+  for (const std::string stem : {"table", "tts", "residual", "calibrate", "schedule", "freeze_out", "initial_states"})
     for (const std::string ext : {".png", ".svg"}) EXPECT_GT(fs::file_size(dir / "figures" / (stem + ext)), 1000u);
   const std::string report = slurp(dir / "report.md");
   EXPECT_NE(report.find("Where we agree and where we differ"), std::string::npos);
