@@ -528,7 +528,7 @@ def render_tables(directory):
         grid, best, residuals = fit
         tables["freeze_out"] = md_table("freeze_out", ["κ", "sweeps/µs", "Σ (same − paper)² over r", "ground peak r",
                                                        "ground share at peak", "same at r = 0.45"],
-                                        [[f"{k:g}", f"{s:g}", f"{v['sse']:.3f}", f"{v['peak'][0]:.2f}",
+                                        [[f"{k:g}", f"{s:g}", f"{v['sse']:.3f}", f"{v['peak'][0]:.2f}" if v['peak'][1] > 0 else "—",
                                           f"{v['peak'][1]:.4f}", f"{v['same45']:.3f}" if v['same45'] is not None
                                           else "—"] for (k, s), v in sorted(grid.items(), key=lambda kv: (kv[0][1], kv[0][0]))])
         tables["freeze_out_fit"] = md_table("freeze_out_fit", ["r", "same (fit)", "paper's text", "residual", "ground",

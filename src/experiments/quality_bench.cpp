@@ -35,6 +35,7 @@ std::string settings_text(const std::string& solver, const SolverOptions& o) {
   if (info.sampler == SamplerKind::sqa) {
     text += fmt::format(", {} sweeps/us, P = {}, {} mK", o.sweeps_per_us > 0 ? fmt::format("{}", o.sweeps_per_us) : "default",
                         o.trotter_slices > 0 ? fmt::format("{}", o.trotter_slices) : "default", o.temperature_mk);
+    if (o.worldline_kappa != 1) text += fmt::format(", kappa {}", o.worldline_kappa);
   } else {
     text += fmt::format(", {} sweeps", o.sweeps > 0 ? fmt::format("{}", o.sweeps) : "default");
   }

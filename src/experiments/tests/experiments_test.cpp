@@ -173,7 +173,7 @@ TEST(Experiments, TtsIsTheSameForOneAndTwoThreadsAndResumesToTheSameRows) {
   run_tts(tiny_tts(), {one, 5, 1, "test", "smoke"});
   run_tts(tiny_tts(), {two, 5, 2, "test", "smoke"});
   const std::string reference = without_wall_columns(one / "tts.csv");
-  EXPECT_EQ(lines_of(reference).size(), 1u + 2 * 4);  // 2 problems x 4 solvers
+  EXPECT_EQ(lines_of(reference).size(), 1u + 2 * tiny_tts().solvers.size());  // 2 problems x the solvers
   EXPECT_EQ(reference, without_wall_columns(two / "tts.csv"));
 
   keep_first_lines(two / "tts.csv", 1 + 3, "4,1,2");
