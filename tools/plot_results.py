@@ -661,7 +661,8 @@ def agreement_lines(directory):
         lines.append("- Exact wall-clock below SQA reverse QPU-equivalent TTS at sizes " +
                      (", ".join(f"{s:.0f}" for s in exact_wins) or "none") + "; SQA reverse below exact at sizes " +
                      (", ".join(f"{s:.0f}" for s in rev_wins) or "none") +
-                     " (paper: reverse faster at small sizes, Gurobi faster as the size grows).")
+                     " (paper: reverse faster at small sizes, Gurobi faster as the size grows). The annealer's side is "
+                     "emulated: reads needed × the 13.3 µs schedule, not a measured QPU time.")
 
     res_rows = read_csv(directory, "residual.csv")
     pts = {s: residual_points(res_rows, s) for s in ("greedy", "sqa-forward", "sqa-reverse")}
