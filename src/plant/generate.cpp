@@ -181,7 +181,7 @@ void grid(PlantBuilder& plant, const GenerateOptions& o, Rng& rng) {
   place_stations(plant, midpoints(plant, o.width, o.height, s), o.stations, rng);
 }
 
-void aisles(PlantBuilder& plant, const GenerateOptions& o, Rng&) {
+void aisles(PlantBuilder& plant, const GenerateOptions& o, Rng& rng) {
   const int s = o.spacing, xmax = (o.width - 1) * s, bottom = o.height + 1;
   const bool ring2 = o.ring_two_way;
   // The ring, clockwise when one-way: top road east, east side south, bottom road west, west side north.
@@ -189,29 +189,39 @@ void aisles(PlantBuilder& plant, const GenerateOptions& o, Rng&) {
   plant.line(xmax + 2, 0, xmax + 2, bottom, ring2);
   plant.line(xmax + 2, bottom, -2, bottom, ring2);
   plant.line(-2, bottom, -2, 0, ring2);
-  std::vector<int> cross_rows;
-  for (int k = 1; k <= o.cross; ++k) cross_rows.push_back(static_cast<int>(std::lround(double(k) * bottom / (o.cross + 1))));
+  // Cross aisles at distinct rows drawn from the seed (evenly spread when they fill the aisle).
+  std::vector<int> rows(o.height);
+  std::iota(rows.begin(), rows.end(), 1);
+  for (std::size_t k = 0; k + 1 < rows.size(); ++k) std::swap(rows[k], rows[k + rng.below(rows.size() - k)]);
+  std::vector<int> cross_rows(rows.begin(), rows.begin() + std::min<long>(o.cross, static_cast<long>(rows.size()) - 1));
+  std::sort(cross_rows.begin(), cross_rows.end());
   for (int i = 0; i < o.width; ++i) plant.line(i * s, 0, i * s, bottom, true);
   for (int y : cross_rows) plant.line(0, y, xmax, y, true);
-  // Two stations inside every aisle, off the cross aisles where possible.
+  // Two stations inside every aisle, at places drawn from the seed, off the cross aisles.
   for (int i = 0; i < o.width; ++i) {
-    for (double at : {0.25, 0.75}) {
-      int y = std::clamp(static_cast<int>(std::lround(at * bottom)), 1, o.height);
-      for (int step = 0; step < o.height && std::count(cross_rows.begin(), cross_rows.end(), y); ++step)
-        y = y % o.height + 1;
-      plant.node(i * s, y, true);
+    std::vector<int> free;
+    for (int y = 1; y <= o.height; ++y)
+      if (!std::count(cross_rows.begin(), cross_rows.end(), y)) free.push_back(y);
+    for (int k = 0; k < 2 && k < static_cast<int>(free.size()); ++k) {
+      std::swap(free[k], free[k + rng.below(free.size() - k)]);
+      plant.node(i * s, free[k], true);
     }
   }
 }
 
-void fishbone(PlantBuilder& plant, const GenerateOptions& o, Rng&) {
+void fishbone(PlantBuilder& plant, const GenerateOptions& o, Rng& rng) {
   const int s = o.spacing, xmax = (o.width + 1) * s, loop = o.height + 2;
   plant.line(0, 0, xmax, 0, true);
+  // Every spur position has a spur on each side with its length drawn from 1 .. height (one
+  // side may be missing, never both), a station at its end and one halfway on long spurs.
   for (int i = 1; i <= o.width; ++i) {
-    for (int side : {-1, 1}) {
-      plant.line(i * s, 0, i * s, side * o.height, true);
-      plant.node(i * s, side * o.height, true);
-      if (o.height >= 3) plant.node(i * s, side * ((o.height + 1) / 2), true);
+    const int missing = rng.below(4) == 0 ? static_cast<int>(rng.below(2)) : -1;
+    for (int k = 0; k < 2; ++k) {
+      if (k == missing) continue;
+      const int side = k == 0 ? -1 : 1, length = 1 + static_cast<int>(rng.below(o.height));
+      plant.line(i * s, 0, i * s, side * length, true);
+      plant.node(i * s, side * length, true);
+      if (length >= 3) plant.node(i * s, side * (1 + static_cast<int>(rng.below(length - 1))), true);
     }
   }
   // The one-way return loop below the spurs: east end down, west along the bottom, up.
@@ -220,7 +230,7 @@ void fishbone(PlantBuilder& plant, const GenerateOptions& o, Rng&) {
   plant.line(0, loop, 0, 0, false);
 }
 
-void sorting(PlantBuilder& plant, const GenerateOptions& o, Rng&) {
+void sorting(PlantBuilder& plant, const GenerateOptions& o, Rng& rng) {
   const int s = o.spacing, xmax = (o.width - 1) * s, ymax = (o.height - 1) * s;
   for (int j = 0; j < o.height; ++j) {
     const bool east = j % 2 == 0;
@@ -232,8 +242,10 @@ void sorting(PlantBuilder& plant, const GenerateOptions& o, Rng&) {
     const bool south = i % 2 == 1;
     plant.line(i * s, south ? 0 : ymax, i * s, south ? ymax : 0, false);
   }
-  // Induct stations: a lay-by in every block of the west column, on its west side.
+  // Induct stations: a lay-by in the blocks of the west column, on its west side; each block
+  // has one with probability 3/4 (the first always).
   for (int j = 0; j + 1 < o.height; ++j) {
+    if (j > 0 && rng.below(4) == 0) continue;
     const int y0 = j * s + (s - 2) / 2;  // the lay-by spans y0 .. y0 + 2 along the column
     const int from = plant.node_at(0, y0 + 2), to = plant.node_at(0, y0);
     plant.lay_by(from, -0.7, y0 + 1, to);  // column 0 runs north
@@ -242,6 +254,7 @@ void sorting(PlantBuilder& plant, const GenerateOptions& o, Rng&) {
   for (int j = 1; j + 1 < o.height; ++j) {
     const bool east = j % 2 == 0;
     for (int i = 1 + j % 2; i + 1 < o.width; i += 2) {
+      if (rng.below(4) == 0) continue;  // three blocks in four have one, drawn from the seed
       const int x0 = i * s + (s - 2) / 2, y = j * s;
       const int a = plant.node_at(x0, y), b = plant.node_at(x0 + 2, y);
       if (east)

@@ -7,15 +7,17 @@
 //   grid      two-way grid of W x H intersections, `spacing` m apart, stations on the roads
 //             (the open grids of RHCR's and the League of Robot Runners' random maps).
 //   aisles    a warehouse of W single-lane two-way aisles of H m, joined by `cross` two-way
-//             cross aisles, two stations inside every aisle, and a perimeter ring (top and
+//             cross aisles at rows drawn from the seed, two stations inside every aisle at
+//             places drawn from the seed, and a perimeter ring (top and
 //             bottom roads) that is one-way or two-way (`ring_two_way`): the picker-to-parts
 //             layout of Tompkins et al., Facilities Planning (4th ed., 2010), ch. 10.
-//   fishbone  a two-way spine with W dead-end spurs of H m on each side, a station at every
-//             spur's end and one inside, and a one-way return loop below (Gue & Meller,
+//   fishbone  a two-way spine with W dead-end spurs on each side, each 1..H m long (drawn from
+//             the seed; at one place in four one side has none), a station at every spur's
+//             end and one inside spurs of 3 m or more, and a one-way return loop below (Gue & Meller,
 //             "Aisle configurations for unit-load warehouses", IIE Transactions 41, 2009).
 //   sorting   a one-way grid of W x H intersections, rows and columns alternating direction
 //             (Manhattan), induct stations as lay-bys on the west column and eject stations as
-//             lay-bys inside the grid (the parcel-sorting maps of Li et al., "Lifelong
+//             lay-bys inside the grid, three places in four taken, drawn from the seed (the parcel-sorting maps of Li et al., "Lifelong
 //             multi-agent path finding in large-scale warehouses", AAAI 2021).
 //   random    a W x H grid with a random share of its roads removed, each remaining road
 //             one-way (random direction) with probability `one_way_share`, else two-way;

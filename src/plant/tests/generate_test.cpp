@@ -83,7 +83,8 @@ TEST(GeneratePlant, EveryFamilySeedAndSizeIsAStronglyConnectedValidPlant) {
 }
 
 TEST(GeneratePlant, SameSeedSamePlantOtherSeedOtherPlant) {
-  for (const char* family : {"grid", "random"}) {
+  // Every family draws something from the seed, so a benchmark's seeds are different plants.
+  for (const std::string& family : plant_families()) {
     GenerateOptions a;
     a.family = family;
     GenerateOptions b = a;
@@ -107,7 +108,16 @@ TEST(GeneratePlant, FamiliesHaveTheirShape) {
 
   o.family = "fishbone";
   Plant fishbone = generated(o);
-  EXPECT_EQ(dead_end_tips(fishbone), 12);  // six spurs each side, a station at every tip
+  // Six places for spurs, on one or both sides: 6..12 dead ends, a station at every tip.
+  EXPECT_GE(dead_end_tips(fishbone), 6);
+  EXPECT_LE(dead_end_tips(fishbone), 12);
+  for (int v = 0; v < fishbone.num_nodes(); ++v) {
+    const bool tip = fishbone.out_arcs(v).size() == 1 && fishbone.in_arcs(v).size() == 1 &&
+                     fishbone.arc(fishbone.out_arcs(v)[0]).to == fishbone.arc(fishbone.in_arcs(v)[0]).from;
+    if (tip) {
+      EXPECT_TRUE(fishbone.node(v).station) << "tip " << v;
+    }
+  }
   EXPECT_GT(fishbone.num_segments(), two_way_segments(fishbone));  // the one-way loop
 
   o.family = "aisles";
