@@ -74,6 +74,14 @@ void add_bench_robustness_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--rescue-hold", sim.traffic.rescue_hold, "periods a rescued AGV stays led by PIBT")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--traffic-blocks", sim.traffic.traffic_blocks, "one-direction blocks and last-in-first-out dead ends")
+      ->capture_default_str();
+  cmd->add_option("--corridor-flow", sim.traffic.corridor_flow, "one direction at a time on single-lane corridors")
+      ->capture_default_str();
+  cmd->add_option("--sidings", sim.traffic.sidings, "siding routes and the yield rule")->capture_default_str();
+  cmd->add_option("--pibt-candidates", sim.traffic.pibt_candidates,
+                  "PIBT's plan for the period as one more candidate route per AGV")
+      ->capture_default_str();
   cmd->add_option("--runs-csv", flags->config.runs_csv, "write one row per run to this CSV file");
   add_solver_options(*cmd, flags->config.solver_options);
   cmd->callback([flags] { run_robustness(*flags); });

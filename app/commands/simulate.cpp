@@ -101,6 +101,9 @@ void add_simulate_command(CLI::App& app) {
       ->transform(CLI::CheckedTransformer(objectives, CLI::ignore_case).description(""))
       ->type_name("paper|deadlock-aware")
       ->default_str("deadlock-aware");
+  cmd->add_option("--onward-past-pickup", flags->config.candidates.onward_past_pickup,
+                  "deadlock-aware: a route that reaches its pick-up within the period goes on towards the drop-off")
+      ->capture_default_str();
   cmd->add_option("--evasion-routes", flags->config.candidates.evasion_routes,
                   "deadlock-aware: give blocked or stalled AGVs routes that step aside or back up")
       ->capture_default_str();
@@ -109,6 +112,9 @@ void add_simulate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--traffic-blocks", flags->config.traffic.traffic_blocks,
                   "deadlock-aware: one-direction blocks on single-lane corridors, last-in-first-out dead ends")
+      ->capture_default_str();
+  cmd->add_option("--corridor-flow", flags->config.traffic.corridor_flow,
+                  "deadlock-aware: one direction at a time on single-lane corridors (with --traffic-blocks)")
       ->capture_default_str();
   cmd->add_option("--dead-end-stack", flags->config.traffic.dead_end_stack,
                   "deadlock-aware: a dead end takes a further AGV when all inside are deeper in than it must go "
@@ -120,6 +126,9 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--rescue-hold", flags->config.traffic.rescue_hold,
                   "deadlock-aware: periods a rescued AGV stays led by PIBT")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--pibt-candidates", flags->config.traffic.pibt_candidates,
+                  "deadlock-aware: PIBT's plan for the period as one more candidate route per AGV")
+      ->capture_default_str();
   cmd->add_option("--aging", flags->config.candidates.aging, "deadlock-aware: weight added per stalled period")
       ->capture_default_str()->check(finite_number(0, 1e6));
   cmd->add_option("--priority-weight", flags->config.candidates.priority,

@@ -70,6 +70,7 @@ std::vector<int> DeadlockTracker::update(const std::vector<int>& waits_for, cons
     if (episode < 0) {
       episode = static_cast<int>(merged_count_.size());
       merged_count_.push_back(1);
+      started_.push_back(updates_);
       continued.push_back(false);
       ++detected_;
     }
@@ -78,6 +79,7 @@ std::vector<int> DeadlockTracker::update(const std::vector<int>& waits_for, cons
       if (old >= 0 && old != episode && merged_count_[old] > 0) {  // two deadlocks became one
         merged_count_[episode] += merged_count_[old];
         merged_count_[old] = 0;
+        started_[episode] = std::min(started_[episode], started_[old]);
       }
       next_episode[i] = episode;
     }
@@ -89,10 +91,18 @@ std::vector<int> DeadlockTracker::update(const std::vector<int>& waits_for, cons
       merged_count_[e] = 0;
     }
   episode_of_ = std::move(next_episode);
+  ++updates_;
   std::vector<int> involved;
   for (int i = 0; i < n; ++i)
     if (deadlocked[i]) involved.push_back(i);
   return involved;
+}
+
+int DeadlockTracker::oldest_open() const {
+  int oldest = 0;
+  for (std::size_t e = 0; e < merged_count_.size(); ++e)
+    if (merged_count_[e] > 0) oldest = std::max(oldest, updates_ - started_[e]);
+  return oldest;
 }
 
 }  // namespace agvroute

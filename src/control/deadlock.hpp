@@ -34,8 +34,13 @@ class DeadlockTracker {
   std::vector<int> update(const std::vector<int>& waits_for, const std::vector<bool>& deadlocked);
   int detected() const { return detected_; }
   int resolved() const { return resolved_; }
+  // Periods the oldest deadlock still open has lasted (0: none open). A deadlock open when a
+  // run ends is not a jam if it is younger than the stall bound: the rescue acts on stalls.
+  int oldest_open() const;
 
  private:
+  std::vector<int> started_;       // per deadlock id: the update that detected it
+  int updates_ = 0;
   std::vector<int> episode_of_;    // open deadlock each AGV belongs to, or -1
   std::vector<int> merged_count_;  // per deadlock id: how many detections it stands for
   int detected_ = 0, resolved_ = 0;

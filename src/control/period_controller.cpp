@@ -37,15 +37,18 @@ void PeriodController::start(const Plant& plant, const DistanceTable& distances,
   policies_.clear();
   corridors_.reset();
   rescue_.reset();
+  suggestion_.reset();
   if (setup.candidates.objective != Objective::deadlock_aware) return;
   policies_.push_back(std::make_unique<FaultObstacles>());  // nothing to do on a fault-free floor
   const TrafficPolicyOptions& traffic = setup.traffic;
   if (traffic.rescue_after > 0) rescue_.emplace().start(plant, distances, setup);
+  if (traffic.pibt_candidates) suggestion_.emplace().start(plant, distances, setup);
   const long closed_arc_cost = traffic.closed_arc_cost > 0 ? traffic.closed_arc_cost : 2 * horizon;
   if (traffic.traffic_blocks) {
     corridors_.emplace(plant);
     policies_.push_back(std::make_unique<DeadEndStack>(*corridors_, horizon, closed_arc_cost, traffic.dead_end_stack));
-    policies_.push_back(std::make_unique<CorridorFlow>(*corridors_, horizon, closed_arc_cost, traffic.drain_after));
+    if (traffic.corridor_flow)
+      policies_.push_back(std::make_unique<CorridorFlow>(*corridors_, horizon, closed_arc_cost, traffic.drain_after));
   }
   if (traffic.sidings)
     policies_.push_back(
@@ -88,6 +91,10 @@ std::vector<AgvPlanState> PeriodController::plan_states(const FleetSnapshot& fle
     s.blocked = ahead >= 0;
     if (ahead >= 0 && fleet.agv(ahead).goal < 0) states[ahead].in_the_way = true;
     s.restrictions = std::move(decisions.restrictions[i]);
+  }
+  if (suggestion_) {
+    std::vector<std::vector<int>> paths = suggestion_->paths(fleet, setup_.candidates.horizon);
+    for (int i = 0; i < n; ++i) states[i].suggested = std::move(paths[i]);
   }
   return states;
 }

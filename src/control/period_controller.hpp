@@ -16,6 +16,7 @@
 
 #include "control/controller.hpp"
 #include "control/jam_rescue.hpp"
+#include "control/pibt_suggestion.hpp"
 #include "control/policies/corridor_map.hpp"
 
 namespace agvroute {
@@ -42,6 +43,7 @@ class PeriodController final : public Controller {
   std::optional<CorridorMap> corridors_;
   std::vector<std::unique_ptr<TrafficPolicy>> policies_;
   std::optional<JamRescue> rescue_;
+  std::optional<PibtSuggestion> suggestion_;
   std::vector<int> goal_since_, last_goal_;
   std::vector<std::uint64_t> tie_;
 };

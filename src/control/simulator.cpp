@@ -154,6 +154,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
           {"max_stall_periods", r.max_stall_periods},
           {"deadlocks_detected", r.deadlocks_detected},
           {"deadlocks_resolved", r.deadlocks_resolved},
+          {"oldest_open_deadlock_periods", r.oldest_open_deadlock},
           {"objective", r.objective},
           {"problem_size", {{"mean", mean_size}, {"max", max_size}}},
           {"solve_ms",

@@ -60,6 +60,7 @@ struct SimulationResult {
   int max_stall_periods = 0;
   int deadlocks_detected = 0;
   int deadlocks_resolved = 0;
+  int oldest_open_deadlock = 0;  // periods the oldest deadlock still open at the end has lasted (0: none)
   std::vector<DeadlockMark> deadlock_periods;
   std::vector<double> solve_ms;   // per period
   std::vector<int> problem_sizes; // candidate routes per period

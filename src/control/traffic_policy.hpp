@@ -13,6 +13,10 @@ namespace agvroute {
 
 struct TrafficPolicyOptions {
   bool traffic_blocks = true;  // same-direction blocks and last-in-first-out dead ends on single-lane corridors
+  // One direction at a time on single-lane corridors (part of traffic_blocks). With PIBT's plan
+  // among the candidates, switching it off completes more tasks on generated plants
+  // (docs/deadlocks.md, "PIBT's plan as a candidate").
+  bool corridor_flow = true;
   bool dead_end_stack = true;  // a dead end takes AGVs last in, first out (false: one at a time)
   bool sidings = true;         // the yield rule: who gives way in a head-on meeting, and sidings
   int closed_arc_cost = 0;     // d* surcharge of an arc closed for now; 0 = automatic: 2 * horizon
@@ -22,6 +26,9 @@ struct TrafficPolicyOptions {
   // leads it (0 = off), and for how many periods after that it stays led.
   int rescue_after = 3;
   int rescue_hold = 3;
+  // PIBT's plan for the period as one more candidate route per AGV (control/pibt_suggestion.hpp).
+  // Off by default: with it on, the brute-force progress test finds a long stall (docs/deadlocks.md).
+  bool pibt_candidates = false;
 };
 
 struct TrafficDecisions {

@@ -179,6 +179,7 @@ std::vector<bool> World::fault_bound(const FleetSnapshot& now, const std::vector
 void World::finish() {
   result_.deadlocks_detected = deadlocks_.detected();
   result_.deadlocks_resolved = deadlocks_.resolved();
+  result_.oldest_open_deadlock = deadlocks_.oldest_open();
   const double agv_steps = static_cast<double>(size()) * config_.iterations * config_.candidates.horizon;
   result_.working_rate = agv_steps == 0 ? 0 : moved_steps_ / agv_steps;
 }

@@ -87,7 +87,7 @@ CandidateRoute make_route(const Plant& plant, std::vector<int> nodes, int horizo
   for (int t = 1; t <= horizon; ++t) {
     const int at = nodes[std::min(t, length)];
     route.claims.push_back(claim_key(node_resource(at), t, horizon));
-    if (t <= length) {
+    if (t <= length && nodes[t - 1] != nodes[t]) {
       const int arc = plant.arc_between(nodes[t - 1], nodes[t]);
       route.claims.push_back(claim_key(segment_resource(plant, plant.arc(arc).segment), t, horizon));
     }
@@ -203,11 +203,12 @@ class PrefixSet {
         prefixes_{{agv.node}}, seen_{{agv.node}} {}
   void add(std::vector<int> path) {
     for (std::size_t s = 0; restricted_ && s + 1 < path.size(); ++s)
-      if (closed_[plant_.arc_between(path[s], path[s + 1])]) {
+      if (path[s] != path[s + 1] && closed_[plant_.arc_between(path[s], path[s + 1])]) {
         path.resize(s + 1);
         break;
       }
     for (std::size_t len = 2; len <= path.size(); ++len) {
+      if (path[len - 1] == path[len - 2]) continue;  // ends waiting: the shorter prefix holds its end
       std::vector<int> prefix(path.begin(), path.begin() + len);
       if (aware_ && contains(agv_.restrictions.no_stop, prefix.back())) continue;
       if (seen_.insert(prefix).second) prefixes_.push_back(std::move(prefix));
@@ -237,6 +238,12 @@ void add_goal_routes(const Plant& plant, const AgvPlanState& agv, const Candidat
   for (int k = 0; k < options.candidates; ++k) {
     std::vector<int> path = shortest_path(plant, agv.node, agv.goal, extra);
     if (path.size() < 2) break;
+    // A pick-up reached before the period ends: the route goes on towards the drop-off, as the
+    // AGV will, instead of standing out the period's last steps (deadlock-aware objective).
+    if (aware && options.onward_past_pickup && agv.next_goal >= 0 && static_cast<int>(path.size()) <= options.horizon) {
+      const std::vector<int> onward = shortest_path(plant, agv.goal, agv.next_goal, extra);
+      if (onward.size() >= 2) path.insert(path.end(), onward.begin() + 1, onward.end());
+    }
     if (static_cast<int>(path.size()) > options.horizon + 1) path.resize(options.horizon + 1);
     if (aware && agv.restrictions.give_way) {  // stop short of the path to keep clear
       auto onto = std::find_if(path.begin() + 1, path.end(),
@@ -256,8 +263,12 @@ std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable
                                          bool restricted, bool aware, std::vector<std::vector<int>>& prefixes) {
   std::vector<long> constrained;
   if (restricted && agv.goal >= 0) constrained = distances_to(plant, agv.goal, surcharge);
-  auto remaining = [&](int end) -> double {
+  auto remaining = [&](const std::vector<int>& route) -> double {
     if (agv.goal < 0) return 0;
+    const int end = route.back();
+    // Past the pick-up (deadlock-aware routes go on to the drop-off): what is left is the way to the drop-off.
+    if (agv.next_goal >= 0 && std::find(route.begin() + 1, route.end() - 1, agv.goal) != route.end() - 1)
+      return distances.to_station(end, agv.next_goal);
     return (constrained.empty() ? distances.to_station(end, agv.goal) : constrained[end]) + agv.after_goal;
   };
   const double weight = route_weight(agv, options);
@@ -266,7 +277,7 @@ std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable
   for (auto& prefix : prefixes) {
     const int length = static_cast<int>(prefix.size()) - 1;
     const bool ends_on_keep_clear = contains(r.keep_clear, prefix.back());
-    const double cost = agv.goal < 0 ? (aware ? options.idle_move_cost : 0.0) * length : weight * remaining(prefix.back());
+    const double cost = agv.goal < 0 ? (aware ? options.idle_move_cost : 0.0) * length : weight * remaining(prefix);
     group.push_back(make_route(plant, std::move(prefix), options.horizon, cost));
     // Giving way: ending on the path to keep clear costs extra, so the AGV clears it even
     // where its d* cannot tell a siding from waiting (both wait for the same block).
@@ -321,6 +332,7 @@ RoutingProblem build_problem(const Plant& plant, const DistanceTable& distances,
       if (static_cast<int>(siding.size()) > options.horizon + 1) siding.resize(options.horizon + 1);
       if (siding.size() >= 2) routes.add(siding);
     }
+    if (agv.suggested.size() >= 2) routes.add(agv.suggested);
     const bool needs_a_way_out = agv.goal >= 0 ? agv.blocked || agv.stall_periods > 0 : agv.in_the_way;
     if (near_two_way && options.evasion_routes && needs_a_way_out)
       for (const auto& path : evasion_paths(plant, distances, agv, occupied, options.horizon)) routes.add(path);

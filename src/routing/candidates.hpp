@@ -15,7 +15,9 @@
 // Objective::paper is exactly the paper's problem (Haba et al. 2022, eq. 3): cost = d*.
 // Objective::deadlock_aware (the default, docs/deadlocks.md) adds what the paper lacks on
 // two-way roads, all inside the problem so that every solver sees it. On a plant without
-// two-way roads it builds the paper's problem (idle AGVs aside: they pay to wander):
+// two-way roads it builds the paper's problem but for two things: idle AGVs pay to wander, and
+// a route that reaches its pick-up within the period goes on towards the drop-off (priced by
+// what is left to the drop-off) instead of standing out the period's last steps:
 //   - route restrictions (routing/route_restrictions.hpp), set by the controller's traffic
 //     policies: routes never take a closed arc, and d* is measured with the closed arcs
 //     priced in, so an AGV whose way back is closed goes on and round; routes never end on a
@@ -49,6 +51,9 @@ struct AgvPlanState {
   bool blocked = false;   // its preferred next node is occupied by another AGV
   bool in_the_way = false;  // idle, and another AGV's preferred next node is its node
   RouteRestrictions restrictions;
+  // A path another planner suggests (node indices, start first, one per step; a repeated node
+  // is a wait): offered as one more candidate, cut where the restrictions forbid it.
+  std::vector<int> suggested;
 };
 
 enum class Objective { paper, deadlock_aware };
@@ -60,6 +65,7 @@ struct CandidateOptions {
   Objective objective = Objective::deadlock_aware;
   // Parts of Objective::deadlock_aware (each can be switched off to measure it).
   bool evasion_routes = true;
+  bool onward_past_pickup = true;  // a goal route that reaches the pick-up goes on towards the drop-off
   double aging = 0;         // weight added per stalled period
   int aging_cap = 8;        // stalled periods counted at most
   double priority = 0;      // weight spread of the priority order

@@ -129,8 +129,10 @@ TEST(DeadlockDetection, CycleOfWaitingAgvsIsDetected) {
   EXPECT_EQ(tracker.update(waits_for, long_wait).size(), 4u);  // the same deadlock, grown
   EXPECT_EQ(tracker.detected(), 1);
   EXPECT_EQ(tracker.resolved(), 0);
+  EXPECT_EQ(tracker.oldest_open(), 2);  // open for two periods
   EXPECT_TRUE(tracker.update(broken, std::vector<bool>(4, false)).empty());
   EXPECT_EQ(tracker.resolved(), 1);
+  EXPECT_EQ(tracker.oldest_open(), 0);
 }
 
 TEST(DeadlockDetection, ChainIntoAParkedAgvCountsAfterALongWait) {
@@ -191,9 +193,21 @@ TEST(DeadlockAware, OnAOneWayPlantTheDeadlockAwareProblemIsThePapers) {
   config.candidates.objective = Objective::paper;
   const SimulationResult paper = simulate(Plant::default_plant(), *exact, config);
   config.candidates.objective = Objective::deadlock_aware;
+  config.candidates.onward_past_pickup = false;
+  config.traffic.pibt_candidates = false;
   const SimulationResult aware = simulate(Plant::default_plant(), *exact, config);
   EXPECT_EQ(paper.positions, aware.positions);
   EXPECT_GT(paper.completed_tasks, 0);
+  // Routes that go on past a pick-up (and PIBT's plan among the candidates, off here) are the
+  // differences; over 200 periods the onward routes complete more (310 against 294 tasks, seed 1).
+  config.candidates.onward_past_pickup = true;
+  const SimulationResult onward = simulate(Plant::default_plant(), *exact, config);
+  EXPECT_NE(paper.positions, onward.positions);
+  config.iterations = 200;
+  const SimulationResult longer_onward = simulate(Plant::default_plant(), *exact, config);
+  config.candidates.onward_past_pickup = false;
+  const SimulationResult longer_paper_like = simulate(Plant::default_plant(), *exact, config);
+  EXPECT_GT(longer_onward.completed_tasks, longer_paper_like.completed_tasks);
 }
 
 // The two-way warehouse, on a shorter run than `bench deadlock`: 20 AGVs on the two-way warehouse never stall more

@@ -90,6 +90,7 @@ TEST(JamRescue, KeepsAFishboneRunFromStalling) {
   SimulationConfig config;
   config.agvs = 10;
   config.iterations = 120;
+  config.traffic.pibt_candidates = false;  // the rescue alone
   SimulationConfig off = config;
   off.traffic.rescue_after = 0;
   auto greedy_on = make_controller("greedy", {});

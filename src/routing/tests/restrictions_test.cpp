@@ -142,5 +142,45 @@ TEST(RouteRestrictions, GivingWayCutsGoalRoutesAndChargesForStandingInTheWay) {
   EXPECT_EQ(route_weight(fleet[0], options), options.yield_weight);
 }
 
+// A pick-up reached before the period ends: the goal route goes on towards the drop-off, priced
+// by what is left to the drop-off, under the deadlock-aware objective only. (Removing the onward
+// part fails this test: checked.)
+TEST(GoalRoutes, GoOnPastAPickUpTowardsTheDropOff) {
+  const Plant plant = testkit::corridor_with_pocket();
+  const DistanceTable distances(plant);
+  AgvPlanState agv = at(plant, 7, 8);
+  agv.next_goal = plant.index_of(0);
+  agv.after_goal = 8;
+  const RoutingProblem aware = build_problem(plant, distances, {agv}, CandidateOptions{});
+  const CandidateRoute* onward = route_to(aware.routes[0], {7, 8, 7, 6});
+  ASSERT_NE(onward, nullptr);
+  EXPECT_EQ(onward->cost, 6);  // from 6 to the drop-off at 0
+  const CandidateRoute* stop = route_to(aware.routes[0], {7, 8});
+  ASSERT_NE(stop, nullptr);
+  EXPECT_EQ(stop->cost, 8);
+  CandidateOptions paper;
+  paper.objective = Objective::paper;
+  const RoutingProblem plain = build_problem(plant, distances, {agv}, paper);
+  EXPECT_EQ(route_to(plain.routes[0], {7, 8, 7, 6}), nullptr);
+  EXPECT_NE(route_to(plain.routes[0], {7, 8}), nullptr);
+}
+
+// A suggested path (control/pibt_suggestion.hpp) joins the candidates, waits included: a wait
+// claims the node only, a move its node and segment. (Dropping the suggestion fails this test.)
+TEST(SuggestedPath, IsOfferedWithItsWaits) {
+  const Plant plant = testkit::corridor_with_pocket();
+  const DistanceTable distances(plant);
+  AgvPlanState agv = at(plant, 4, 8);
+  agv.suggested = {plant.index_of(4), plant.index_of(4), plant.index_of(9), plant.index_of(9)};
+  const RoutingProblem problem = build_problem(plant, distances, {agv}, CandidateOptions{});
+  const CandidateRoute* route = route_to(problem.routes[0], {4, 4, 9});
+  ASSERT_NE(route, nullptr);
+  const int h = problem.horizon;
+  EXPECT_TRUE(std::binary_search(route->claims.begin(), route->claims.end(), claim_key(node_resource(plant.index_of(4)), 1, h)));
+  EXPECT_TRUE(std::binary_search(route->claims.begin(), route->claims.end(), claim_key(node_resource(plant.index_of(9)), 2, h)));
+  EXPECT_EQ(route->claims.size(), 4u);  // node 4; node 9 and the segment 4-9; node 9
+  EXPECT_EQ(route->cost, distances.distance(plant.index_of(9), plant.index_of(8)));
+}
+
 }  // namespace
 }  // namespace agvroute

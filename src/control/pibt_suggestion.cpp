@@ -1,0 +1,36 @@
+#include "control/pibt_suggestion.hpp"
+
+namespace agvroute {
+
+void PibtSuggestion::start(const Plant& plant, const DistanceTable& distances, const ControllerSetup& setup) {
+  pibt_.start(plant, distances, setup);
+}
+
+std::vector<std::vector<int>> PibtSuggestion::paths(const FleetSnapshot& fleet, int steps) {
+  const int n = fleet.size();
+  std::vector<int> at(n), goals(n), after_goal(n);
+  std::vector<std::vector<int>> paths(n);
+  std::vector<bool> arrived(n, false);
+  for (int i = 0; i < n; ++i) {
+    at[i] = fleet.agv(i).node;
+    goals[i] = fleet.agv(i).goal;
+    after_goal[i] = fleet.agv(i).next_goal;
+    paths[i].push_back(at[i]);
+  }
+  pibt_.observe_faults(fleet);
+  for (int k = 0; k < steps; ++k) {
+    const std::vector<int> next = pibt_.step(at, goals);
+    for (int i = 0; i < n; ++i) {
+      at[i] = next[i];
+      if (!arrived[i]) paths[i].push_back(at[i]);
+      if (goals[i] >= 0 && at[i] == goals[i]) {
+        arrived[i] = after_goal[i] < 0;  // at a pick-up it goes on to the drop-off
+        goals[i] = after_goal[i];
+        after_goal[i] = -1;
+      }
+    }
+  }
+  return paths;
+}
+
+}  // namespace agvroute
