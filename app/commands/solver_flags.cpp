@@ -13,7 +13,7 @@ void add_solver_options(CLI::App& command, SolverOptions& o) {
   command.add_option("--reads", o.reads, fmt::format("annealers: reads (num_reads) per problem, 1 to {}", kMaxReads))
       ->capture_default_str()->check(whole_number(1, kMaxReads));
   command.add_option("--threads", o.threads,
-                     fmt::format("annealers: threads, 1 to {}; results do not depend on it", kMaxThreads))
+                     fmt::format("annealers, exact: threads, 1 to {}; results do not depend on it", kMaxThreads))
       ->capture_default_str()->check(whole_number(1, kMaxThreads));
   command.add_option("--reversal-distance", o.reversal_distance, "reverse annealing: r in [0, 1], s goes 1 -> 1-r -> 1")
       ->capture_default_str()->check(finite_number(0, 1));

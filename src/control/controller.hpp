@@ -42,6 +42,7 @@ struct PlannedMoves {
   int problem_size = 0;    // candidate routes offered (0 when no problem was built)
   bool fallback = false;   // the solver's plan broke a constraint; the greedy plan was used
   bool hit_limit = false;  // the solver stopped on a time limit
+  double gap = 0;          // its relative optimality gap then (SolveOutcome::gap)
   int steps() const { return nodes.empty() ? 0 : static_cast<int>(nodes.front().size()); }
 };
 

@@ -108,6 +108,7 @@ PlannedMoves PeriodController::plan(const FleetSnapshot& fleet) {
       solver_->solve(problem, derive_seed(setup_.seed, seed_stream::period_solve_base + fleet.period()));
   moves.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - solving).count();
   moves.hit_limit = outcome.hit_limit;
+  moves.gap = outcome.gap;
   Assignment plan = std::move(outcome.assignment);
   if (!is_feasible(problem, plan)) {
     plan = greedy_plan(problem);

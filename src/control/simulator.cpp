@@ -85,6 +85,7 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
       problem_size += moves.problem_size;
       result.fallbacks += moves.fallback;
       result.limit_hits += moves.hit_limit;
+      result.worst_gap = std::max(result.worst_gap, moves.gap);
       world.follow(fleet, moves);
       for (int s = 0; s < moves.steps() && t < horizon; ++s, ++t) world.step(period * horizon + t + 1);
     }
@@ -151,6 +152,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
           {"collisions", r.collisions},
           {"fallbacks", r.fallbacks},
           {"limit_hits", r.limit_hits},
+          {"worst_gap", r.worst_gap},
           {"max_stall_periods", r.max_stall_periods},
           {"deadlocks_detected", r.deadlocks_detected},
           {"deadlocks_resolved", r.deadlocks_resolved},

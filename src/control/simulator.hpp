@@ -57,6 +57,7 @@ struct SimulationResult {
   int collisions = 0;
   int fallbacks = 0;
   int limit_hits = 0;        // periods where the solver stopped on a time limit
+  double worst_gap = 0;      // the largest relative optimality gap left by such a stop
   int max_stall_periods = 0;
   int deadlocks_detected = 0;
   int deadlocks_resolved = 0;

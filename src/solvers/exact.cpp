@@ -1,9 +1,12 @@
 #include "solvers/exact.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <numeric>
 #include <set>
+#include <thread>
 
 #include <coin/CbcModel.hpp>
 #include <coin/CglClique.hpp>
@@ -12,7 +15,6 @@
 #include <coin/CoinPackedVector.hpp>
 #include <coin/OsiClpSolverInterface.hpp>
 
-#include "routing/qubo.hpp"
 #include "solvers/greedy.hpp"
 
 namespace agvroute {
@@ -21,39 +23,142 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Solves the MILP restricted to the AGVs of one conflict component. `plan` holds the greedy
-// start on entry and the answer on exit.
-bool solve_component(const RoutingProblem& problem, const std::vector<int>& agvs, double seconds,
-                     Assignment& plan, bool& hit_limit) {
+double relative_gap(double objective, double bound) {
+  return std::max(0.0, objective - bound) / std::max(1.0, std::abs(objective));
+}
+
+// Whether every live conflict of route `s` is a conflict of route `r` (both lists sorted).
+bool conflicts_within(const RoutingProblem& problem, const std::vector<char>& alive, int s, int r) {
+  const auto& outer = problem.conflicts[r];
+  auto it = outer.begin();
+  for (const auto& c : problem.conflicts[s]) {
+    if (!alive[c.var]) continue;
+    while (it != outer.end() && it->var < c.var) ++it;
+    if (it == outer.end() || it->var != c.var) return false;
+  }
+  return true;
+}
+
+struct Presolve {
+  std::vector<char> alive;
+  std::vector<std::pair<int, int>> drops;  // (dropped, kept instead), in the order dropped
+};
+
+Presolve presolve(const RoutingProblem& problem, bool enabled) {
+  Presolve out;
+  out.alive.assign(problem.num_vars(), 1);
+  if (!enabled) return out;
+  std::vector<std::vector<int>> order(problem.num_agvs());
+  for (int i = 0; i < problem.num_agvs(); ++i) {
+    auto& o = order[i];
+    for (int v = problem.group_begin[i]; v < problem.group_begin[i + 1]; ++v) o.push_back(v);
+    std::stable_sort(o.begin(), o.end(), [&](int a, int b) { return problem.cost[a] < problem.cost[b]; });
+  }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 0; i < problem.num_agvs(); ++i) {
+      const auto& o = order[i];
+      for (std::size_t p = 1; p < o.size(); ++p) {
+        const int r = o[p];
+        if (!out.alive[r]) continue;
+        for (std::size_t q = 0; q < p; ++q) {
+          const int s = o[q];
+          if (!out.alive[s] || !conflicts_within(problem, out.alive, s, r)) continue;
+          out.alive[r] = 0;
+          out.drops.emplace_back(r, s);
+          changed = true;
+          break;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// Components of AGVs linked by conflicts between live routes, each sorted, in order of their
+// smallest AGV.
+std::vector<std::vector<int>> live_components(const RoutingProblem& problem, const std::vector<char>& alive) {
+  std::vector<int> parent(problem.num_agvs());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (int v = 0; v < problem.num_vars(); ++v) {
+    if (!alive[v]) continue;
+    for (const auto& c : problem.conflicts[v]) {
+      if (!alive[c.var]) continue;
+      const int a = find(problem.agv_of[v]), b = find(problem.agv_of[c.var]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  std::vector<std::vector<int>> components;
+  std::vector<int> index_of_root(problem.num_agvs(), -1);
+  for (int i = 0; i < problem.num_agvs(); ++i) {
+    const int root = find(i);
+    if (index_of_root[root] < 0) {
+      index_of_root[root] = static_cast<int>(components.size());
+      components.emplace_back();
+    }
+    components[index_of_root[root]].push_back(i);
+  }
+  return components;
+}
+
+struct ComponentAnswer {
+  ComponentReport report;
+  std::vector<int> choice;  // route index per AGV of the component
+};
+
+// Solves the MILP restricted to the live routes of one component's AGVs, from `start` (a
+// feasible route index per AGV of the component).
+ComponentAnswer solve_component(const RoutingProblem& problem, const std::vector<char>& alive,
+                                const std::vector<int>& agvs, const std::vector<int>& start_choice,
+                                Clock::time_point deadline) {
+  const auto began = Clock::now();
+  ComponentAnswer answer;
+  answer.choice = start_choice;
+  answer.report.agvs = static_cast<int>(agvs.size());
   std::vector<int> column_of_var(problem.num_vars(), -1);
   std::vector<int> var_of_column;
-  for (int i : agvs)
+  double trivial_bound = 0;
+  for (int i : agvs) {
+    double cheapest = INFINITY;
     for (int v = problem.group_begin[i]; v < problem.group_begin[i + 1]; ++v) {
+      if (!alive[v]) continue;
       column_of_var[v] = static_cast<int>(var_of_column.size());
       var_of_column.push_back(v);
+      cheapest = std::min(cheapest, problem.cost[v]);
     }
+    trivial_bound += cheapest;
+  }
   const int columns = static_cast<int>(var_of_column.size());
   CoinPackedMatrix matrix(false, 0, 0);
   matrix.setDimensions(0, columns);
   std::vector<double> row_low, row_up;
   for (int i : agvs) {
     CoinPackedVector row;
-    for (int v = problem.group_begin[i]; v < problem.group_begin[i + 1]; ++v) row.insert(column_of_var[v], 1.0);
+    for (int v = problem.group_begin[i]; v < problem.group_begin[i + 1]; ++v)
+      if (alive[v]) row.insert(column_of_var[v], 1.0);
     matrix.appendRow(row);
     row_low.push_back(1);
     row_up.push_back(1);
   }
   std::set<std::vector<int>> seen;
+  std::vector<int> live;
   for (const auto& vars : problem.claim_rows) {
-    if (column_of_var[vars.front()] < 0) continue;
-    const bool two_agvs = problem.spans_agvs(vars);
-    if (!two_agvs || !seen.insert(vars).second) continue;
+    live.clear();
+    for (int v : vars)
+      if (column_of_var[v] >= 0) live.push_back(v);
+    if (live.size() < 2 || !problem.spans_agvs(live) || !seen.insert(live).second) continue;
     CoinPackedVector row;
-    for (int v : vars) row.insert(column_of_var[v], 1.0);
+    for (int v : live) row.insert(column_of_var[v], 1.0);
     matrix.appendRow(row);
     row_low.push_back(-COIN_DBL_MAX);
     row_up.push_back(1);
   }
+  answer.report.columns = columns;
+  answer.report.rows = static_cast<int>(row_low.size());
   std::vector<double> col_low(columns, 0), col_up(columns, 1), objective(columns);
   bool integral = true;
   for (int c = 0; c < columns; ++c) {
@@ -79,13 +184,14 @@ bool solve_component(const RoutingProblem& problem, const std::vector<int>& agvs
   clique.setRowCliqueReport(false);
   model.addCutGenerator(&probing, -1, "Probing");
   model.addCutGenerator(&clique, -1, "Clique");
+  const double seconds = std::chrono::duration<double>(deadline - Clock::now()).count();
   model.setMaximumSeconds(std::max(seconds, 0.001));
   if (integral) model.setDblParam(CbcModel::CbcCutoffIncrement, 0.999);
 
   std::vector<double> start(columns, 0);
   double start_objective = 0;
-  for (int i : agvs) {
-    const int v = problem.group_begin[i] + plan[i];
+  for (std::size_t k = 0; k < agvs.size(); ++k) {
+    const int v = problem.group_begin[agvs[k]] + start_choice[k];
     start[column_of_var[v]] = 1;
     start_objective += problem.cost[v];
   }
@@ -93,41 +199,114 @@ bool solve_component(const RoutingProblem& problem, const std::vector<int>& agvs
   model.initialSolve();
   model.branchAndBound();
   const bool proven = model.isProvenOptimal();
-  if (!proven) hit_limit = true;
+  double value = start_objective;
   if (const double* best = model.bestSolution()) {
-    Assignment candidate = plan;
-    for (int i : agvs) {
-      int chosen = -1;
+    std::vector<int> candidate(agvs.size(), -1);
+    double candidate_value = 0;
+    bool complete = true;
+    for (std::size_t k = 0; k < agvs.size(); ++k) {
+      const int i = agvs[k];
       for (int v = problem.group_begin[i]; v < problem.group_begin[i + 1]; ++v)
-        if (best[column_of_var[v]] > 0.5) chosen = v - problem.group_begin[i];
-      if (chosen < 0) return false;  // keep the greedy start for this component
-      candidate[i] = chosen;
+        if (column_of_var[v] >= 0 && best[column_of_var[v]] > 0.5) candidate[k] = v - problem.group_begin[i];
+      if (candidate[k] < 0) complete = false;
+      else candidate_value += problem.cost[problem.group_begin[i] + candidate[k]];
     }
-    plan = std::move(candidate);
+    if (complete && candidate_value <= start_objective) {
+      answer.choice = std::move(candidate);
+      value = candidate_value;
+    }
   }
-  return proven;
+  answer.report.proven = proven;
+  answer.report.objective = value;
+  double bound = trivial_bound;
+  if (proven) bound = value;
+  else if (std::isfinite(model.getBestPossibleObjValue())) bound = std::max(bound, model.getBestPossibleObjValue());
+  answer.report.bound = std::min(bound, value);
+  answer.report.gap = proven ? 0 : relative_gap(value, answer.report.bound);
+  answer.report.seconds = std::chrono::duration<double>(Clock::now() - began).count();
+  return answer;
 }
 
 }  // namespace
 
-ExactResult solve_exact_cbc(const RoutingProblem& problem, double time_limit_s) {
-  const auto deadline = Clock::now() + std::chrono::duration<double>(time_limit_s);
+std::vector<char> undominated_routes(const RoutingProblem& problem) { return presolve(problem, true).alive; }
+
+ExactResult solve_exact(const RoutingProblem& problem, const ExactOptions& options) {
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit_s));
   ExactResult result;
-  result.assignment = greedy_plan(problem);
-  result.proven_optimal = true;
-  for (const auto& component : conflict_components(problem)) {
-    if (component.size() == 1) {
-      const int i = component.front();
-      const auto begin = problem.cost.begin() + problem.group_begin[i];
-      const auto end = problem.cost.begin() + problem.group_begin[i + 1];
-      result.assignment[i] = static_cast<int>(std::min_element(begin, end) - begin);
+  const Presolve reduced = presolve(problem, options.presolve);
+  result.removed_routes = static_cast<int>(reduced.drops.size());
+
+  // The greedy plan, moved onto the live routes in the order they were dropped (each swap keeps
+  // the plan feasible: every route of the plan was live when the swapped one was dropped).
+  Assignment start = greedy_plan(problem);
+  for (const auto& [dropped, kept] : reduced.drops) {
+    const int i = problem.agv_of[dropped];
+    if (problem.group_begin[i] + start[i] == dropped) start[i] = kept - problem.group_begin[i];
+  }
+  result.assignment = start;
+
+  const auto components = live_components(problem, reduced.alive);
+  std::vector<int> multi;  // components of two or more AGVs
+  double singles = 0;
+  for (int k = 0; k < static_cast<int>(components.size()); ++k) {
+    const auto& component = components[k];
+    if (component.size() > 1) {
+      multi.push_back(k);
       continue;
     }
-    const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
-    if (!solve_component(problem, component, left, result.assignment, result.hit_limit))
-      result.proven_optimal = false;
+    const int i = component.front();
+    int best = -1;
+    for (int v = problem.group_begin[i]; v < problem.group_begin[i + 1]; ++v)
+      if (reduced.alive[v] && (best < 0 || problem.cost[v] < problem.cost[best])) best = v;
+    result.assignment[i] = best - problem.group_begin[i];
+    singles += problem.cost[best];
   }
+  // Largest first, so that the threads finish together.
+  std::vector<int> schedule = multi;
+  std::stable_sort(schedule.begin(), schedule.end(),
+                   [&](int a, int b) { return components[a].size() > components[b].size(); });
+  std::vector<ComponentAnswer> answers(components.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t n; (n = next++) < schedule.size();) {
+      const auto& agvs = components[schedule[n]];
+      std::vector<int> choice;
+      for (int i : agvs) choice.push_back(start[i]);
+      answers[schedule[n]] = solve_component(problem, reduced.alive, agvs, choice, deadline);
+    }
+  };
+  const int workers = std::max(1, std::min<int>(options.threads, static_cast<int>(schedule.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < workers; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& thread : pool) thread.join();
+
+  result.proven_optimal = true;
+  double objective_sum = singles, bound_sum = singles;
+  for (int k : multi) {
+    const auto& answer = answers[k];
+    for (std::size_t n = 0; n < components[k].size(); ++n) result.assignment[components[k][n]] = answer.choice[n];
+    result.components.push_back(answer.report);
+    objective_sum += answer.report.objective;
+    bound_sum += answer.report.bound;
+    if (!answer.report.proven) {
+      result.proven_optimal = false;
+      result.hit_limit = true;
+      ++result.limited_components;
+    }
+  }
+  result.objective = objective_sum;
+  result.bound = result.proven_optimal ? objective_sum : bound_sum;
+  result.gap = result.proven_optimal ? 0 : relative_gap(objective_sum, bound_sum);
   return result;
+}
+
+ExactResult solve_exact_cbc(const RoutingProblem& problem, double time_limit_s) {
+  ExactOptions options;
+  options.time_limit_s = time_limit_s;
+  return solve_exact(problem, options);
 }
 
 std::optional<Assignment> enumerate_optimum(const RoutingProblem& problem, long long max_assignments) {

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <functional>
 
+#include <fmt/format.h>
+
 #include "routing/qubo.hpp"
 #include "solvers/annealers.hpp"
 #include "solvers/exact.hpp"
@@ -30,20 +32,23 @@ class GreedySolver final : public Solver {
 
 class ExactSolver final : public Solver {
  public:
-  explicit ExactSolver(double time_limit_s) : time_limit_s_(time_limit_s) {}
+  explicit ExactSolver(const SolverOptions& o) { options_.time_limit_s = o.time_limit_s; options_.threads = o.threads; }
   std::string name() const override { return "exact"; }
   SolveOutcome solve(const RoutingProblem& problem, std::uint64_t) override {
-    ExactResult result = solve_exact_cbc(problem, time_limit_s_);
+    ExactResult result = solve_exact(problem, options_);
     SolveOutcome outcome;
     outcome.assignment = std::move(result.assignment);
     outcome.proven_optimal = result.proven_optimal;
     outcome.hit_limit = result.hit_limit;
-    if (result.hit_limit) outcome.note = "time limit reached: best incumbent used";
+    outcome.gap = result.gap;
+    if (result.hit_limit)
+      outcome.note = fmt::format("time limit reached in {} of {} components: best incumbents used, gap {:.2g} %",
+                                 result.limited_components, result.components.size(), 100 * result.gap);
     return outcome;
   }
 
  private:
-  double time_limit_s_;
+  ExactOptions options_;
 };
 
 using Factory = std::function<std::unique_ptr<Solver>(const SolverInfo&, const SolverOptions&)>;
@@ -80,8 +85,8 @@ const std::vector<Entry>& entries() {
        [](const SolverInfo&, const SolverOptions&) {
          return std::make_unique<GreedySolver>("greedy-literal", GreedyTieBreak::higher_index_yields);
        }},
-      {{"exact", SolverKind::exact, SamplerKind::none, false, false, {"--time-limit"}},
-       [](const SolverInfo&, const SolverOptions& o) { return std::make_unique<ExactSolver>(o.time_limit_s); }},
+      {{"exact", SolverKind::exact, SamplerKind::none, false, false, {"--time-limit", "--threads"}},
+       [](const SolverInfo&, const SolverOptions& o) { return std::make_unique<ExactSolver>(o); }},
       annealer("sa", SamplerKind::sa, false),
       annealer("sa-reverse", SamplerKind::sa, true),
       annealer("sa-onehot", SamplerKind::sa_onehot, false),

@@ -37,6 +37,7 @@ struct SolveOutcome {
   Assignment assignment;        // route index per AGV
   bool proven_optimal = false;  // the solver proved no better plan exists
   bool hit_limit = false;       // a time limit stopped it; assignment is its best incumbent
+  double gap = 0;               // exact: (objective - proven bound) / max(1, |objective|) when hit_limit
   std::string note;             // anything the user should know (e.g. "time limit: incumbent used")
   double energy = 0;            // QUBO energy of the assignment, where the solver computed one
   std::shared_ptr<const SampleSet> samples;  // annealers: every read of this call
