@@ -31,6 +31,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# Experiment sweeps under mpirun (src/experiments/mpi_world.hpp): MPI's C bindings, which
+# FindMPI checks with a C compiler.
+enable_language(C)
+find_package(MPI REQUIRED COMPONENTS C)
 find_package(tinyxml2 REQUIRED)  # openTCS plant import (src/io)
 
 # The default plant and the D-Wave schedule are data files in the repo; they are compiled
@@ -64,8 +68,10 @@ list(FILTER LIB_SOURCES EXCLUDE REGEX "/tests/")
 list(FILTER LIB_SOURCES EXCLUDE REGEX "/src/testing/")
 add_library(agvroute_lib STATIC ${LIB_SOURCES} ${EMBEDDED_CPP})
 target_include_directories(agvroute_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
+# mpi.h, included from C++, would pull in the deprecated C++ bindings: the C ones only.
+target_compile_definitions(agvroute_lib PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 target_link_libraries(agvroute_lib PUBLIC nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
-  PRIVATE PkgConfig::CBC tinyxml2::tinyxml2)
+  PRIVATE PkgConfig::CBC tinyxml2::tinyxml2 MPI::MPI_C)
 
 add_executable(agvroute ${CMAKE_SOURCE_DIR}/app/main.cpp)
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/commands/*.cpp)
@@ -124,6 +130,10 @@ if(AGVROUTE_BUILD_TESTS)
     COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_reproducible.py $<TARGET_FILE:agvroute>
       ${CMAKE_SOURCE_DIR}/docs/results)
   set_tests_properties(experiment.committed_results_reproduce PROPERTIES TIMEOUT 900)
+  # Experiment sweeps under mpirun: -n 1, -n 2 and no mpirun write the same CSV files.
+  add_test(NAME experiment.mpi_ranks_identical
+    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_mpi_experiment.py $<TARGET_FILE:agvroute>)
+  set_tests_properties(experiment.mpi_ranks_identical PROPERTIES TIMEOUT 300)
   # Bad inputs (tests/bad_inputs/AREA/cases.tsv): each must be refused with exit 2, one line
   # naming the file or flag, nothing written (tools/check_bad_inputs.py).
   file(GLOB BAD_INPUT_AREAS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bad_inputs/*/cases.tsv)

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "commands/flag_checks.hpp"
 #include "experiments/experiments.hpp"
+#include "experiments/mpi_world.hpp"
 #include "util/errors.hpp"
 
 namespace agvroute::cli {
@@ -43,8 +44,13 @@ void run_one(const std::string& name, const ExperimentFlags& flags) {
   std::filesystem::create_directories(flags.out_dir);
   const ex::RunContext context = flags.context(name);
   const ex::Scale scale = flags.scale();
-  fmt::print("experiment {} ({} scale) -> {}/{}.csv\n", name, ex::scale_name(scale), flags.out_dir, name);
-  std::fflush(stdout);
+  // Under mpirun every rank runs its share of the jobs; rank 0 writes and speaks.
+  const ex::MpiWorld& world = ex::mpi_world();
+  if (world.root()) {
+    fmt::print("experiment {} ({} scale) -> {}/{}.csv{}\n", name, ex::scale_name(scale), flags.out_dir, name,
+               world.active() ? fmt::format(" on {} MPI ranks", world.size) : "");
+    std::fflush(stdout);
+  }
   if (name == "table") ex::run_table(ex::table_config(scale, flags.read_override()), context);
   else if (name == "tts") ex::run_tts(ex::tts_config(scale, flags.read_override()), context);
   else if (name == "residual") ex::run_residual(ex::residual_config(scale, flags.read_override()), context);
@@ -77,6 +83,7 @@ std::string python_interpreter() {
 }
 
 void run_script(const ExperimentFlags& flags, const std::string& mode) {
+  if (!ex::mpi_world().root()) return;
   const std::string command = fmt::format("{} {} {} {}", shell_quote(python_interpreter()),
                                           shell_quote(find_script(flags).string()), mode, shell_quote(flags.out_dir));
   fmt::print("running {}\n", command);
@@ -89,6 +96,7 @@ void run_reproduce(const ExperimentFlags& flags) {
   for (const std::string name : {"schedule", "table", "calibrate", "tts", "residual"}) run_one(name, flags);
   run_script(flags, "--report");
   run_script(flags, "--check");
+  if (!ex::mpi_world().root()) return;
   std::vector<std::string> missing;
   for (const std::string& csv : ex::experiment_csv_names())
     if (!std::filesystem::exists(std::filesystem::path(flags.out_dir) / csv)) missing.push_back(csv);

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "control/simulator.hpp"
+#include "experiments/mpi_world.hpp"
 #include "solvers/annealers.hpp"
 #include "solvers/exact.hpp"
 #include "solvers/greedy.hpp"
@@ -47,6 +48,7 @@ std::uint64_t stream_seed(std::uint64_t seed, const std::string& tag, std::uint6
 
 void log_run(const RunContext& context, const std::string& experiment, const JobRunStats& stats,
              const std::string& settings) {
+  if (!mpi_world().root()) return;  // under mpirun, rank 0 writes the files
   const auto path = context.out_dir / "runs.csv";
   const bool fresh = !std::filesystem::exists(path);
   std::ofstream out(path, std::ios::app);

@@ -9,8 +9,11 @@
 #include <sstream>
 #include <thread>
 
+#include <mpi.h>
+
 #include <fmt/format.h>
 
+#include "experiments/mpi_world.hpp"
 #include "util/errors.hpp"
 #include "util/files.hpp"
 #include "util/progress.hpp"
@@ -34,19 +37,58 @@ CsvRow split(const std::string& line) {
   return row;
 }
 
+constexpr int kRowTag = 1;
+
+// A finished row sent to rank 0: "<job>\n<row>".
+void send_row(int job, const CsvRow& row) {
+  const std::string message = std::to_string(job) + "\n" + join(row);
+  MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kRowTag, MPI_COMM_WORLD);
+}
+
+std::pair<int, CsvRow> receive_row() {
+  MPI_Status status;
+  MPI_Probe(MPI_ANY_SOURCE, kRowTag, MPI_COMM_WORLD, &status);
+  int length = 0;
+  MPI_Get_count(&status, MPI_CHAR, &length);
+  std::string message(static_cast<std::size_t>(length), '\0');
+  MPI_Recv(message.data(), length, MPI_CHAR, status.MPI_SOURCE, kRowTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  const auto newline = message.find('\n');
+  return {std::stoi(message.substr(0, newline)), split(message.substr(newline + 1))};
+}
+
+// Under mpirun a failed job ends every rank: the others would wait for its rows for ever.
+[[noreturn]] void abort_world(const std::exception_ptr& failure) {
+  try {
+    std::rethrow_exception(failure);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "agvroute: error: {}\n", e.what());
+  } catch (...) {
+    fmt::print(stderr, "agvroute: error: an experiment job failed\n");
+  }
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, 2);
+  std::abort();
+}
+
+std::vector<CsvRow> read_rows(const CsvSpec& spec, bool may_repair);
+
 }  // namespace
 
 std::string cell(double value) { return fmt::format("{}", value); }
 std::string cell(long long value) { return std::to_string(value); }
 
-std::vector<CsvRow> read_csv_rows(const CsvSpec& spec) {
+std::vector<CsvRow> read_csv_rows(const CsvSpec& spec) { return read_rows(spec, true); }
+
+namespace {
+
+std::vector<CsvRow> read_rows(const CsvSpec& spec, bool may_repair) {
   const std::string where = spec.path.string();
   if (!std::filesystem::exists(spec.path)) return {};
   std::string text = read_text_file(spec.path);
   if (!text.empty() && text.back() != '\n') {
     // A kill while a row was being written: that row is not done.
     text.erase(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
-    write_text_file_atomically(spec.path, text);
+    if (may_repair) write_text_file_atomically(spec.path, text);
   }
   std::vector<CsvRow> rows;
   std::istringstream in(text);
@@ -69,12 +111,18 @@ std::vector<CsvRow> read_csv_rows(const CsvSpec& spec) {
   return rows;
 }
 
+}  // namespace
+
 JobRunStats run_csv_jobs(const CsvSpec& spec, const std::vector<CsvRow>& job_inputs, int threads,
                          const std::string& label, int units_per_job,
                          const std::function<CsvRow(int job, const JobTick& tick)>& run_job) {
   const auto started = std::chrono::steady_clock::now();
   const std::string where = spec.path.string();
-  const std::vector<CsvRow> existing = read_csv_rows(spec);
+  // Under mpirun every rank reads and checks the file, and only rank 0 writes it, after all
+  // have read it.
+  const MpiWorld& world = mpi_world();
+  const std::vector<CsvRow> existing = read_rows(spec, world.root());
+  if (world.active()) MPI_Barrier(MPI_COMM_WORLD);
   if (existing.size() > job_inputs.size())
     fail_input(where, fmt::format("holds {} rows, this run has only {} jobs: it was written with other settings (use "
                                   "another --out or delete the file)",
@@ -90,6 +138,42 @@ JobRunStats run_csv_jobs(const CsvSpec& spec, const std::vector<CsvRow>& job_inp
   JobRunStats stats;
   stats.jobs = static_cast<int>(job_inputs.size());
   stats.already_done = static_cast<int>(existing.size());
+  const int first = stats.already_done;
+  const int total = stats.jobs;
+  // Job k belongs to rank (k - first) mod size.
+  auto owner = [&](int job) { return (job - first) % world.size; };
+  if (!world.root()) {
+    std::vector<int> mine;
+    for (int job = first; job < total; ++job)
+      if (owner(job) == world.rank) mine.push_back(job);
+    std::atomic<std::size_t> next{0};
+    std::mutex mutex;  // guards MPI, failure
+    std::exception_ptr failure;
+    auto worker = [&] {
+      for (std::size_t n; (n = next++) < mine.size();) {
+        try {
+          CsvRow row = job_inputs[mine[n]];
+          const CsvRow outputs = run_job(mine[n], [](int) {});
+          row.insert(row.end(), outputs.begin(), outputs.end());
+          std::lock_guard lock(mutex);
+          send_row(mine[n], row);
+          ++stats.ran;
+        } catch (...) {
+          std::lock_guard lock(mutex);
+          if (!failure) failure = std::current_exception();
+          next = mine.size();
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int k = 1; k < std::max(1, std::min<int>(threads, static_cast<int>(mine.size()))); ++k) pool.emplace_back(worker);
+    worker();
+    for (auto& thread : pool) thread.join();
+    if (failure) abort_world(failure);
+    MPI_Barrier(MPI_COMM_WORLD);  // rank 0 has written every row
+    stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return stats;
+  }
   if (!std::filesystem::exists(spec.path)) {
     if (!spec.path.parent_path().empty()) std::filesystem::create_directories(spec.path.parent_path());
     write_text_file_atomically(spec.path, join(spec.columns) + "\n");
@@ -97,11 +181,12 @@ JobRunStats run_csv_jobs(const CsvSpec& spec, const std::vector<CsvRow>& job_inp
   std::ofstream out(spec.path, std::ios::app);
   if (!out) fail_input(where, "cannot open for appending");
 
-  const int first = stats.already_done;
-  const int total = stats.jobs;
   std::vector<std::optional<CsvRow>> finished(total);
   int next_to_write = first;
-  std::atomic<int> next_job{first};
+  std::vector<int> mine;
+  for (int job = first; job < total; ++job)
+    if (owner(job) == 0) mine.push_back(job);
+  std::atomic<std::size_t> next_mine{0};
   std::atomic<bool> stop{false};
   std::exception_ptr failure;
   std::mutex mutex;  // guards finished, next_to_write, the file, the bar, failure
@@ -110,10 +195,27 @@ JobRunStats run_csv_jobs(const CsvSpec& spec, const std::vector<CsvRow>& job_inp
   long long units_done = static_cast<long long>(first) * units_per_job;
   bar.update(static_cast<int>(units_done), fmt::format("({} of {} rows done)", first, total));
 
+  // Appends a finished row and every row after it that is ready (under the mutex).
+  auto write_ready = [&](int job, CsvRow row) {
+    finished[job] = std::move(row);
+    while (next_to_write < total && finished[next_to_write]) {
+      out << join(*finished[next_to_write]) << '\n';
+      out.flush();
+      finished[next_to_write].reset();
+      ++next_to_write;
+      ++stats.ran;
+      if (log_lines) {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        fmt::print("{}: row {}/{} written ({:.0f} s)\n", label, next_to_write, total, elapsed);
+        std::fflush(stdout);
+      }
+    }
+  };
   auto worker = [&] {
     while (!stop) {
-      const int job = next_job++;
-      if (job >= total) return;
+      const std::size_t n = next_mine++;
+      if (n >= mine.size()) return;
+      const int job = mine[n];
       try {
         const JobTick tick = [&](int units) {
           std::lock_guard lock(mutex);
@@ -127,19 +229,7 @@ JobRunStats run_csv_jobs(const CsvSpec& spec, const std::vector<CsvRow>& job_inp
           throw std::logic_error(fmt::format("{}: job {} produced {} columns, expected {}", where, job, row.size(),
                                              spec.columns.size()));
         std::lock_guard lock(mutex);
-        finished[job] = std::move(row);
-        while (next_to_write < total && finished[next_to_write]) {
-          out << join(*finished[next_to_write]) << '\n';
-          out.flush();
-          finished[next_to_write].reset();
-          ++next_to_write;
-          ++stats.ran;
-          if (log_lines) {
-            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-            fmt::print("{}: row {}/{} written ({:.0f} s)\n", label, next_to_write, total, elapsed);
-            std::fflush(stdout);
-          }
-        }
+        write_ready(job, std::move(row));
       } catch (...) {
         std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();
@@ -148,11 +238,34 @@ JobRunStats run_csv_jobs(const CsvSpec& spec, const std::vector<CsvRow>& job_inp
       }
     }
   };
-  const int workers = std::max(1, std::min(threads, total - first));
+  // Rank 0 under mpirun: one more thread takes the other ranks' rows as they come.
+  const int remote = total - first - static_cast<int>(mine.size());
+  std::thread collector;
+  if (world.active())
+    collector = std::thread([&] {
+      for (int k = 0; k < remote; ++k) {
+        auto [job, row] = receive_row();
+        std::lock_guard lock(mutex);
+        units_done += units_per_job;
+        bar.update(static_cast<int>(units_done));
+        if (job < first || job >= total || row.size() != spec.columns.size()) {
+          if (!failure) failure = std::make_exception_ptr(std::logic_error(where + ": a malformed row from another rank"));
+          continue;
+        }
+        write_ready(job, std::move(row));
+      }
+    });
+  const int workers = std::max(1, std::min(threads, static_cast<int>(mine.size())));
   std::vector<std::thread> pool;
   for (int k = 1; k < workers; ++k) pool.emplace_back(worker);
   worker();
   for (auto& thread : pool) thread.join();
+  if (world.active()) {
+    if (failure) abort_world(failure);
+    collector.join();
+    if (failure) abort_world(failure);
+    MPI_Barrier(MPI_COMM_WORLD);
+  }
   bar.update(static_cast<int>(units_done));
   bar.finish();
   if (failure) std::rethrow_exception(failure);
