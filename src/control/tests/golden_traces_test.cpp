@@ -2,7 +2,8 @@
 // on the two-way warehouse, step for step. The hashes were recorded from the code before the
 // world/controller split (docs/architecture.md), and re-recorded where the jam rescue
 // (control/jam_rescue.hpp) changed the runs (greedy on the default plant; greedy, exact and
-// sa-onehot on the two-way plants); a change of any AGV's position, task or event
+// sa-onehot on the two-way plants), and where the exact solver's presolve of dominated routes
+// made CBC pick another of several equally good plans (exact on all three plants); a change of any AGV's position, task or event
 // in any step changes them. When a change of behaviour is intended, rerun with
 // AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and say why in the commit.
 #include <cstdint>
@@ -65,15 +66,15 @@ TEST_P(GoldenTraces, StepForStepAsRecorded) {
 INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
                          ::testing::Values(
                              Golden{"default", "greedy", 0x91db485cde2940e4ull}  /* 284 tasks */,
-                             Golden{"default", "exact", 0x974fa6d522bec7baull}  /* 292 tasks */,
+                             Golden{"default", "exact", 0x65e9f6c7becd5a5full}  /* 285 tasks */,
                              Golden{"default", "sa-onehot", 0x39a3cdefa774ee29ull}  /* 289 tasks */,
                              Golden{"default", "pibt", 0x450141ea150cd9d4ull}  /* 311 tasks */,
                              Golden{"warehouse-two-way", "greedy", 0x0d31db04edd8c75aull}  /* 179 tasks */,
-                             Golden{"warehouse-two-way", "exact", 0x31b6362920e4f614ull}  /* 197 tasks */,
+                             Golden{"warehouse-two-way", "exact", 0x2cefb6dcbcbb10e5ull}  /* 193 tasks */,
                              Golden{"warehouse-two-way", "sa-onehot", 0x74b42383b1dc155full}  /* 190 tasks */,
                              Golden{"warehouse-two-way", "pibt", 0x051e6c7f5c5cc8b7ull}  /* 19 tasks */,
                              Golden{"mixed", "greedy", 0x331413d49933fa77ull}  /* 171 tasks */,
-                             Golden{"mixed", "exact", 0x445514a9aab85239ull}  /* 173 tasks */,
+                             Golden{"mixed", "exact", 0x634fb77236b5be46ull}  /* 187 tasks */,
                              Golden{"mixed", "sa-onehot", 0x0ae9187e5193c9dcull}  /* 177 tasks */,
                              Golden{"mixed", "pibt", 0xe10543bd3f00f3a6ull}  /* 2 tasks */),
                          [](const auto& info) {
