@@ -7,6 +7,7 @@
 //             plan is the exact optimum, and the time per period (docs/samplers.md)
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -75,5 +76,24 @@ struct FaultsBenchConfig {
   std::string csv;
 };
 void run_faults_bench(const FaultsBenchConfig& config, std::FILE* out);
+
+// Exact solver against the CBC (`cbc`) and GLPK (`glpsol`) command lines: for each fleet size a
+// greedy run of warmup + periods periods on `plant`; each of the last `periods` periods is
+// written as an LP file (io: to_lp, as `simulate --dump-problems` writes them) and solved by
+// ours and by each command line, with the same time limit. Prints per fleet size the times, how
+// many each proved, optimum agreement and our time over each one's, measured in the same run.
+struct ExactBenchConfig {
+  Plant plant;
+  std::string plant_name;
+  std::vector<int> fleets = {20, 100, 400, 1000};
+  int warmup = 5;
+  int periods = 3;
+  double time_limit_s = 60;
+  int threads = 1;
+  bool presolve = true;
+  std::filesystem::path dump_dir;  // keep the LP and JSON files here (empty: a temporary file each)
+  SimulationConfig simulation;     // seed, candidates, objective (agvs and iterations set per fleet)
+};
+void run_exact_bench(const ExactBenchConfig& config, std::FILE* out);
 
 }  // namespace agvroute::experiments
