@@ -216,13 +216,15 @@ ComponentAnswer solve_component(const RoutingProblem& problem, const std::vector
       value = candidate_value;
     }
   }
-  answer.report.proven = proven;
-  answer.report.objective = value;
   double bound = trivial_bound;
-  if (proven) bound = value;
-  else if (std::isfinite(model.getBestPossibleObjValue())) bound = std::max(bound, model.getBestPossibleObjValue());
-  answer.report.bound = std::min(bound, value);
-  answer.report.gap = proven ? 0 : relative_gap(value, answer.report.bound);
+  if (!proven && std::isfinite(model.getBestPossibleObjValue())) bound = std::max(bound, model.getBestPossibleObjValue());
+  // Cut short with a bound that already rules out anything better: integral costs cannot
+  // improve by less than 1.
+  const bool closed = proven || value <= bound + 1e-9 || (integral && std::ceil(bound - 1e-6) >= value);
+  answer.report.proven = closed;
+  answer.report.objective = value;
+  answer.report.bound = closed ? value : std::min(bound, value);
+  answer.report.gap = closed ? 0 : relative_gap(value, answer.report.bound);
   answer.report.seconds = std::chrono::duration<double>(Clock::now() - began).count();
   return answer;
 }
