@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "commands/flag_checks.hpp"
 #include "experiments/experiments.hpp"
+#include "experiments/mpi_world.hpp"
 #include "util/errors.hpp"
 
 namespace agvroute::cli {
@@ -46,8 +47,13 @@ void run_one(const std::string& name, const ExperimentFlags& flags) {
   const ex::RunContext context = flags.context(name);
   const ex::Scale scale = flags.scale();
   const std::string csv = name == "calibrate-freeze-out" ? "freeze_out" : name == "initial-states" ? "initial_states" : name;
-  fmt::print("experiment {} ({} scale) -> {}/{}.csv\n", name, ex::scale_name(scale), flags.out_dir, csv);
-  std::fflush(stdout);
+  // Under mpirun every rank runs its share of the jobs; rank 0 writes and speaks.
+  const ex::MpiWorld& world = ex::mpi_world();
+  if (world.root()) {
+    fmt::print("experiment {} ({} scale) -> {}/{}.csv{}\n", name, ex::scale_name(scale), flags.out_dir, csv,
+               world.active() ? fmt::format(" on {} MPI ranks", world.size) : "");
+    std::fflush(stdout);
+  }
   if (name == "table") {
     ex::TableConfig config = ex::table_config(scale, flags.read_override());
     if (flags.runs > 0) config.runs = flags.runs;
@@ -86,6 +92,7 @@ std::string python_interpreter() {
 }
 
 void run_script(const ExperimentFlags& flags, const std::string& mode) {
+  if (!ex::mpi_world().root()) return;
   const std::string command = fmt::format("{} {} {} {}", shell_quote(python_interpreter()),
                                           shell_quote(find_script(flags).string()), mode, shell_quote(flags.out_dir));
   fmt::print("running {}\n", command);
@@ -99,6 +106,7 @@ void run_reproduce(const ExperimentFlags& flags) {
     run_one(name, flags);
   run_script(flags, "--report");
   run_script(flags, "--check");
+  if (!ex::mpi_world().root()) return;
   std::vector<std::string> missing;
   for (const std::string& csv : ex::experiment_csv_names())
     if (!std::filesystem::exists(std::filesystem::path(flags.out_dir) / csv)) missing.push_back(csv);

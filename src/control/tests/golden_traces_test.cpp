@@ -2,7 +2,8 @@
 // on the two-way warehouse, step for step. The hashes were recorded from the code before the
 // world/controller split (docs/architecture.md), and re-recorded where the jam rescue
 // (control/jam_rescue.hpp) changed the runs (greedy on the default plant; greedy, exact and
-// sa-onehot on the two-way plants); a change of any AGV's position, task or event
+// sa-onehot on the two-way plants), and where the exact solver's presolve of dominated routes
+// made CBC pick another of several equally good plans (exact on all three plants); a change of any AGV's position, task or event
 // in any step changes them. When a change of behaviour is intended, rerun with
 // AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and say why in the commit.
 #include <cstdint>
