@@ -127,7 +127,8 @@ Stall first_long_stall(const SimulationResult& run, const std::vector<std::vecto
 
 GenerateOptions random_plant_options(Rng& rng, int index) {
   GenerateOptions o;
-  const auto families = plant_families();
+  // The families with small sizes (kiva is RHCR's warehouse, far too big to enumerate).
+  const std::vector<std::string> families = {"grid", "aisles", "fishbone", "sorting", "random"};
   o.family = families[static_cast<std::size_t>(index) % families.size()];
   o.seed = rng();
   if (o.family == "grid" || o.family == "random") {

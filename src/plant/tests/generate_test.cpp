@@ -84,7 +84,9 @@ TEST(GeneratePlant, EveryFamilySeedAndSizeIsAStronglyConnectedValidPlant) {
 
 TEST(GeneratePlant, SameSeedSamePlantOtherSeedOtherPlant) {
   // Every family draws something from the seed, so a benchmark's seeds are different plants.
+  // kiva is RHCR's fixed warehouse layout, sized by W x H only: its seed changes nothing.
   for (const std::string& family : plant_families()) {
+    if (family == "kiva") continue;
     GenerateOptions a;
     a.family = family;
     GenerateOptions b = a;

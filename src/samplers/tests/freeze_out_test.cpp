@@ -48,9 +48,11 @@ TEST(SqaFreezeOut, KappaZeroIsLocalMovesOnly) {
 TEST(SqaFreezeOut, KappaSetsWhereReadsLeaveTheStart) {
   // At r = 0.6 a tiny kappa attempts almost no worldline flip and most reads keep the start;
   // kappa = 1 lets them leave it. At r = 0.5 kappa = 1 keeps every read at the start, a larger
-  // kappa does not: more move attempts move the switch to smaller reversal distances.
+  // kappa does not: more move attempts move the switch to smaller reversal distances. The
+  // reversal distances named are those of the legacy weights' energy scale (with the tight ones
+  // the switch sits elsewhere: docs/samplers.md).
   const RoutingProblem problem = random_problem(11, 6);
-  const Qubo qubo = build_qubo(problem);
+  const Qubo qubo = build_qubo(problem, PenaltyScheme::legacy);
   const std::vector<std::uint8_t> start = all_stay(problem);
   ASSERT_GT(qubo.energy(start), objective(problem, *enumerate_optimum(problem)));
   auto same = [&](double r, double kappa) {
