@@ -15,20 +15,12 @@ namespace {
 void add_bench_penalties_command(CLI::App& app) {
   auto flags = std::make_shared<experiments::PenaltiesBenchConfig>();
   SimulationConfig& sim = flags->simulation;
-  sim.agvs = 20;
-  sim.iterations = 60;
-  sim.seed = 1;
   flags->solver_options.reads = 20;
   CLI::App* cmd = app.get_subcommand("bench")->add_subcommand(
       "penalties", "legacy against tight QUBO penalties on the conflict components of the bench quality run: "
                    "weights, auto-scale factor, thermal ground-state probability at s = 0.99, sampler ground share");
-  cmd->add_option("--agvs", sim.agvs, "number of AGVs")->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--iterations", sim.iterations, "number of periods recorded")->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", sim.seed, "seed of the recorded run (start nodes, tasks)")->capture_default_str()
-      ->check(seed_number());
-  cmd->add_option("--solve-seed", flags->solve_seed, "seed of the sampler (component c uses derive_seed(seed, c))")
-      ->capture_default_str()->check(seed_number());
+  add_recorded_run_options(*cmd, sim.agvs, sim.iterations, sim.seed, flags->solve_seed,
+                           "seed of the sampler (component c uses derive_seed(seed, c))");
   cmd->add_option("--sampler", flags->sampler, "annealing sampler run on each component")->capture_default_str();
   cmd->add_option("--thermal-max-vars", flags->thermal_max_vars,
                   "enumerate the Boltzmann distribution of components of at most this many variables (0 to 24)")

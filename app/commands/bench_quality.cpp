@@ -13,20 +13,12 @@ namespace {
 void add_bench_quality_command(CLI::App& app) {
   auto flags = std::make_shared<experiments::QualityBenchConfig>();
   SimulationConfig& sim = flags->simulation;
-  sim.agvs = 20;
-  sim.iterations = 60;
-  sim.seed = 1;
   flags->solver_options.reads = 20;
   CLI::App* cmd = app.get_subcommand("bench")->add_subcommand(
       "quality", "share of non-trivial default-plant periods where each solver's plan is the exact optimum, "
                  "and the time per period");
-  cmd->add_option("--agvs", sim.agvs, "number of AGVs")->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--iterations", sim.iterations, "number of periods recorded")->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", sim.seed, "seed of the recorded run (start nodes, tasks)")->capture_default_str()
-      ->check(seed_number());
-  cmd->add_option("--solve-seed", flags->solve_seed, "seed of the solvers (period p uses derive_seed(seed, p))")
-      ->capture_default_str()->check(seed_number());
+  add_recorded_run_options(*cmd, sim.agvs, sim.iterations, sim.seed, flags->solve_seed,
+                           "seed of the solvers (period p uses derive_seed(seed, p))");
   cmd->add_option("--solvers", flags->solvers, "solvers to run")->delimiter(',')->capture_default_str();
   add_solver_options(*cmd, flags->solver_options);
   cmd->callback([flags] { experiments::run_quality_bench(*flags, stdout); });

@@ -88,4 +88,17 @@ CLI::Validator output_dir(std::vector<std::string> names) {
       "DIR");
 }
 
+void add_recorded_run_options(CLI::App& cmd, int& agvs, int& iterations, std::uint64_t& seed,
+                              std::uint64_t& solve_seed, const std::string& solve_seed_help) {
+  agvs = 20;
+  iterations = 60;
+  seed = 1;
+  cmd.add_option("--agvs", agvs, "number of AGVs")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd.add_option("--iterations", iterations, "number of periods recorded")->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--seed", seed, "seed of the recorded run (start nodes, tasks)")->capture_default_str()
+      ->check(seed_number());
+  cmd.add_option("--solve-seed", solve_seed, solve_seed_help)->capture_default_str()->check(seed_number());
+}
+
 }  // namespace agvroute::cli

@@ -24,6 +24,11 @@ CLI::Validator finite_number(double lo, double hi, bool lo_open = false);
 CLI::Validator output_file();
 CLI::Validator output_dir(std::vector<std::string> names = {});
 
+// The recorded default-plant run that `bench quality` and `bench penalties` measure on: 20 AGVs,
+// 60 periods, seed 1 by default, with --agvs, --iterations, --seed and --solve-seed.
+void add_recorded_run_options(CLI::App& cmd, int& agvs, int& iterations, std::uint64_t& seed,
+                              std::uint64_t& solve_seed, const std::string& solve_seed_help);
+
 // The limits stated in --help and docs; larger values would only make a run hang or run
 // out of memory.
 inline constexpr std::int64_t kMaxAgvs = 10'000;
