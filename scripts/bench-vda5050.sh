@@ -11,27 +11,15 @@ cd "$(dirname "$0")/.."
 seconds=${1:-30}
 scale=${2:-10}
 agvroute=${AGVROUTE:-build/agvroute}
-mosquitto=${MOSQUITTO:-/usr/sbin/mosquitto}
+source scripts/broker.sh
 work=$(mktemp -d /tmp/agvroute-bench-vda5050.XXXXXX)
 "$agvroute" plant generate --family grid --width 24 --height 24 --seed 1 --out "$work/grid.json"
-pids=()
-cleanup() {
-  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
-  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
-  pids=()
-}
-trap cleanup EXIT
 period_ms=$(python3 -c "print(round(3 * 2000 / $scale))")
 echo "agvs  plant_nodes  messages_per_s  plan_ms_p50  plan_ms_p99  periods  completed_tasks"
 for agvs in 20 100 500; do
   plant=()
   [[ $agvs -gt 20 ]] && plant=(--plant "$work/grid.json")
-  port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-  printf 'listener %s 127.0.0.1\nallow_anonymous true\nmax_queued_messages 100000\n' "$port" >"$work/mosquitto.conf"
-  "$mosquitto" -c "$work/mosquitto.conf" >"$work/mosquitto-$agvs.log" 2>&1 &
-  pids+=($!)
-  sleep 0.5
-  broker="mqtt://127.0.0.1:$port"
+  start_broker "$work" "$work/mosquitto-$agvs.log" "max_queued_messages 100000"
   "$agvroute" fleet-sim "${plant[@]}" --broker "$broker" --agvs "$agvs" --time-scale "$scale" --seconds $((seconds + 20)) \
     >"$work/fleet-$agvs.out" 2>"$work/fleet-$agvs.err" &
   pids+=($!)

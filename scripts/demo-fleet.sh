@@ -10,22 +10,11 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 scale=${2:-10}
 agvroute=${AGVROUTE:-build/agvroute}
-mosquitto=${MOSQUITTO:-/usr/sbin/mosquitto}
+source scripts/broker.sh
 [[ -x $agvroute ]] || { echo "demo-fleet: $agvroute not found (build first: cmake --build build)" >&2; exit 2; }
 [[ -x $mosquitto ]] || { echo "demo-fleet: $mosquitto not found (bash scripts/setup.sh installs it)" >&2; exit 2; }
 work=$(mktemp -d /tmp/agvroute-demo.XXXXXX)
-port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-printf 'listener %s 127.0.0.1\nallow_anonymous true\n' "$port" >"$work/mosquitto.conf"
-pids=()
-cleanup() {
-  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
-  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
-}
-trap cleanup EXIT
-"$mosquitto" -c "$work/mosquitto.conf" >"$work/mosquitto.log" 2>&1 &
-pids+=($!)
-sleep 0.5
-broker="mqtt://127.0.0.1:$port"
+start_broker "$work" "$work/mosquitto.log"
 step_ms=$(python3 -c "print(2000 / $scale)")
 period_ms=$(python3 -c "print(max(1, round(3 * 2000 / $scale)))")
 "$agvroute" fleet-sim --broker "$broker" --agvs 20 --time-scale "$scale" --seconds $((seconds + 5)) \
