@@ -88,7 +88,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("agvroute")
     parser.add_argument("results")
-    parser.add_argument("--rows", default="table=8,tts=5,residual=5,calibrate=19,freeze_out=10,initial_states=6")
+    parser.add_argument("--rows", default="table=12,tts=5,residual=5,calibrate=19,freeze_out=10,initial_states=6")
     parser.add_argument("--experiments", default="table,tts,residual,calibrate,freeze_out,initial_states")
     args = parser.parse_args()
     rows = {}

@@ -39,7 +39,13 @@ SOLVER_LABEL = {
     "sqa-reverse-greedy-paper": "SQA reverse from greedy-paper",
     "sa": "SA",
     "sa-onehot": "SA one-hot",
+    "sqa-reverse@forward-best": "SQA reverse from forward SQA's best read",
+    "sqa-reverse@mean-field": "SQA reverse from naive mean field",
+    "sqa-reverse@tap": "SQA reverse from TAP",
+    "sqa-reverse@sa-onehot": "SQA reverse from SA one-hot's best read",
 }
+# A reverse annealer's own start (table.csv "start"); another start makes its own row, "solver@start".
+OWN_START = {"sqa-reverse": "greedy", "sqa-reverse-greedy-paper": "greedy-paper"}
 COLORS = {
     "greedy": "#2ca02c",
     "exact": "#ff7f0e",
@@ -49,6 +55,10 @@ COLORS = {
     "sqa-reverse-greedy-paper": "#e377c2",
     "sa": "#1f77b4",
     "sa-onehot": "#17becf",
+    "sqa-reverse@forward-best": "#c5b0d5",
+    "sqa-reverse@mean-field": "#aec7e8",
+    "sqa-reverse@tap": "#9edae5",
+    "sqa-reverse@sa-onehot": "#ffbb78",
 }
 MARKERS = {"greedy": "o", "exact": "o", "sqa-forward": "x", "sqa-reverse": "^", "sa": "s", "sa-onehot": "D",
            "greedy-paper": "v", "sqa-reverse-greedy-paper": "<"}
@@ -106,13 +116,15 @@ def fmt_g(value):
 # ---------------------------------------------------------------- aggregation
 
 def table_summary(rows):
-    """solver -> (runs, tasks mean, tasks sd, rate% mean, rate% sd, reads, fallbacks mean, solve ms)."""
+    """solver (or solver@start) -> (runs, tasks mean, tasks sd, rate% mean, rate% sd, reads, fallbacks mean, solve ms)."""
     by = defaultdict(list)
     order = []
     for r in rows:
-        if r["solver"] not in by:
-            order.append(r["solver"])
-        by[r["solver"]].append(r)
+        start = r.get("start", "")
+        key = r["solver"] if start in ("", OWN_START.get(r["solver"], "")) else f"{r['solver']}@{start}"
+        if key not in by:
+            order.append(key)
+        by[key].append(r)
     out = {}
     for s in order:
         rs = by[s]
@@ -209,7 +221,8 @@ def empty_note(ax, text="no rows yet"):
 
 
 def figure_table(plt, directory, summary):
-    fig, axes = plt.subplots(1, 2, figsize=(7.0, 2.8))
+    # One panel above the other, sharing the solver axis: twelve labels fit under one panel's width.
+    fig, axes = plt.subplots(2, 1, figsize=(7.0, 5.2), sharex=True)
     solvers = list(summary)
     x = list(range(len(solvers)))
     width = 0.38
@@ -224,7 +237,7 @@ def figure_table(plt, directory, summary):
         ax.bar([i + width / 2 for i in x], paper, width, yerr=paper_err, capsize=2.5, color="white",
                edgecolor="black", hatch="///", linewidth=0.6, label="paper (Table 1)")
         ax.set_xticks(x)
-        ax.set_xticklabels([SOLVER_LABEL.get(s, s) for s in solvers], rotation=30, ha="right")
+        ax.set_xticklabels([SOLVER_LABEL.get(s, s) for s in solvers], rotation=35, ha="right")
         ax.set_ylabel(label)
         ax.grid(axis="x", visible=False)
         if not solvers:
@@ -238,7 +251,7 @@ def figure_table(plt, directory, summary):
         tasks = [v["tasks"][0] for v in summary.values()] + [542.1, 629.0]
         axes[0].set_ylim(0.85 * min(tasks), 1.04 * max(tasks))
     handles, labels = axes[0].get_legend_handles_labels()
-    fig.tight_layout(rect=(0, 0, 1, 0.9))
+    fig.tight_layout(rect=(0, 0, 1, 0.94))
     fig.legend(handles, labels, loc="upper center", ncol=2, frameon=False)
     save(fig, directory, "table")
     plt.close(fig)
@@ -827,7 +840,8 @@ def check_report(directory, path=None):
     cells = {line.split("|")[1].strip(): [c.strip() for c in line.split("|")[1:-1]] for line in block[3:]}
     by = defaultdict(list)
     for r in read_csv(directory, "table.csv"):
-        by[r["solver"]].append(r)
+        start = r.get("start", "")
+        by[r["solver"] if start in ("", OWN_START.get(r["solver"], "")) else r["solver"] + "@" + start].append(r)
     for solver, rows in by.items():
         row = cells.get(SOLVER_LABEL.get(solver, solver))
         if row is None:

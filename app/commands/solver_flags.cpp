@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "solvers/reverse_start.hpp"
 #include "util/errors.hpp"
 #include "commands/flag_checks.hpp"
 
@@ -48,6 +49,11 @@ void add_solver_options(CLI::App& command, SolverOptions& o) {
                      "annealers: QUBO penalty weights, tight (per conflict component, a = 2b = U + 1; docs/formulation.md) or "
                      "legacy (one pair for the whole problem, as before)")
       ->capture_default_str()->check(CLI::IsMember({"tight", "legacy"}));
+  command.add_option("--reverse-start", o.reverse_start,
+                     "reverse annealers: start from greedy, greedy-paper, forward-best (sqa-forward's lowest read), "
+                     "mean-field, tap or sa-onehot (the samplers with --reads reads); default: the solver's own "
+                     "(greedy; greedy-paper for sqa-reverse-greedy-paper)")
+      ->check(CLI::IsMember(reverse_start_names()));
   command.add_flag("!--no-reinitialize-state", o.reinitialize_state,
                    "reverse annealers: each read starts from the previous read's final state");
 }
@@ -57,7 +63,7 @@ const std::vector<std::string>& solver_flag_names() {
   static const std::vector<std::string> names = {
       "--time-limit", "--reads", "--threads", "--reversal-distance", "--pause-us", "--sweeps-per-us", "--temperature-mk",
       "--trotter", "--worldline-kappa", "--sweeps", "--anneal-schedule", "--submission", "--postprocess", "--penalties",
-      "--no-reinitialize-state"};
+      "--no-reinitialize-state", "--reverse-start"};
   return names;
 }
 

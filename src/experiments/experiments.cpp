@@ -12,6 +12,7 @@
 #include "solvers/annealers.hpp"
 #include "solvers/exact.hpp"
 #include "solvers/greedy.hpp"
+#include "solvers/reverse_start.hpp"
 #include "util/errors.hpp"
 #include "util/rng.hpp"
 
@@ -56,27 +57,36 @@ void run_table(const TableConfig& config, const RunContext& context) {
   const Plant plant = Plant::default_plant();
   const FixedScenario scenario =
       fixed_scenario(plant, config.agvs, config.periods, stream_seed(context.seed, "table-scenario"));
+  for (const std::string& start : config.reverse_starts) check_reverse_start(start, "--reverse-starts");
   struct Job {
     int run;
     std::string solver;
+    std::string start;  // reverse annealers: where the anneal starts; "" for the others
     std::uint64_t seed;
   };
+  // The solvers' rows, then sqa-reverse once more from each extra start.
+  std::vector<std::pair<std::string, std::string>> arms;
+  for (const std::string& solver : config.solvers) {
+    const SolverInfo& info = solver_info(solver);
+    arms.emplace_back(solver, info.reverse ? info.start : "");
+  }
+  for (const std::string& start : config.reverse_starts) arms.emplace_back("sqa-reverse", start);
   std::vector<Job> jobs;
   std::vector<CsvRow> inputs;
   // Run-major order: an interrupted run still has every solver for its first runs.
   for (int run = 0; run < config.runs; ++run)
-    for (const std::string& solver : config.solvers) {
+    for (const auto& [solver, start] : arms) {
       const std::uint64_t seed = stream_seed(context.seed, "table-run", run);
-      jobs.push_back({run, solver, seed});
+      jobs.push_back({run, solver, start, seed});
       const bool annealer = solver_info(solver).kind == SolverKind::annealer;
-      inputs.push_back({cell(run), solver, cell(config.agvs), cell(config.periods), cell(annealer ? config.reads : 0),
-                        cell(seed)});
+      inputs.push_back({cell(run), solver, start, cell(config.agvs), cell(config.periods),
+                        cell(annealer ? config.reads : 0), cell(seed)});
     }
   const CsvSpec spec{context.out_dir / "table.csv",
-                     {"run", "solver", "agvs", "periods", "reads", "seed", "completed_tasks", "working_rate",
+                     {"run", "solver", "start", "agvs", "periods", "reads", "seed", "completed_tasks", "working_rate",
                       "fallbacks", "collisions", "limit_hits", "deadlocks_detected", "max_stall_periods",
                       "mean_problem_size", "max_problem_size", "solve_wall_ms_mean", "wall_s"},
-                     6};
+                     7};
   const JobRunStats stats = run_csv_jobs(spec, inputs, context.threads, "table", config.periods,
                                          [&](int index, const JobTick& tick) {
     const Job& job = jobs[index];
@@ -85,6 +95,7 @@ void run_table(const TableConfig& config, const RunContext& context) {
     options.threads = 1;
     options.time_limit_s = config.exact_time_limit_s;
     options.submission = "whole";  // the paper's arms: the whole period's QUBO per anneal
+    if (!job.start.empty()) options.reverse_start = job.start;
     auto controller = make_controller(job.solver, options);
     SimulationConfig sim;
     sim.agvs = config.agvs;
@@ -107,9 +118,10 @@ void run_table(const TableConfig& config, const RunContext& context) {
                   cell(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count())};
   });
   log_run(context, "table", stats,
-          fmt::format("agvs={} periods={} runs={} reads={} exact_time_limit_s={} solvers={} objective=paper",
+          fmt::format("agvs={} periods={} runs={} reads={} exact_time_limit_s={} solvers={} reverse_starts={} "
+                      "objective=paper",
                       config.agvs, config.periods, config.runs, config.reads, config.exact_time_limit_s,
-                      fmt::join(config.solvers, "+")));
+                      fmt::join(config.solvers, "+"), fmt::join(config.reverse_starts, "+")));
 }
 
 namespace {

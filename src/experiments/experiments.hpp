@@ -55,6 +55,9 @@ struct TableConfig {
                                       "sa",          "sa-onehot"};
   int reads = 1000;                // annealers, per period (the paper: 1000)
   double exact_time_limit_s = 10;  // per period
+  // More sqa-reverse rows, one per start (solvers/reverse_start.hpp): the reverse anneals from
+  // the other initial states. sqa-reverse (greedy) and sqa-reverse-greedy-paper are in `solvers`.
+  std::vector<std::string> reverse_starts = {"forward-best", "mean-field", "tap", "sa-onehot"};
 };
 
 // Fleets simulated with the greedy controller; from each, `per_size` problems taken every

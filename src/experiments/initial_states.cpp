@@ -11,60 +11,16 @@
 
 #include "experiments/common.hpp"
 #include "routing/qubo.hpp"
-#include "samplers/mean_field.hpp"
 #include "samplers/sqa.hpp"
-#include "solvers/annealers.hpp"
-#include "solvers/greedy.hpp"
-#include "solvers/greedy_paper.hpp"
+#include "solvers/reverse_start.hpp"
 #include "util/errors.hpp"
 
 namespace agvroute::experiments {
 
-namespace {
-
-const std::vector<std::string>& known_starts() {
-  static const std::vector<std::string> names = {"greedy", "greedy-paper", "forward-best", "mean-field", "tap",
-                                                 "sa-onehot"};
-  return names;
-}
-
-// Magnetisations -> one route per AGV: each AGV's route of largest m (the most probable one).
-std::vector<std::uint8_t> round_per_agv(const RoutingProblem& problem, const std::vector<double>& m) {
-  std::vector<std::uint8_t> x(m.size(), 0);
-  for (int i = 0; i < problem.num_agvs(); ++i) {
-    int best = problem.group_begin[i];
-    for (int v = best + 1; v < problem.group_begin[i + 1]; ++v)
-      if (m[v] > m[best]) best = v;
-    x[best] = 1;
-  }
-  return x;
-}
-
-std::vector<std::uint8_t> start_state(const std::string& start, const RoutingProblem& problem, const Qubo& qubo,
-                                      int start_reads, std::uint64_t seed) {
-  if (start == "greedy") return to_variables(problem, greedy_plan(problem));
-  if (start == "greedy-paper") return to_variables(problem, greedy_paper_plan(problem));
-  if (start == "mean-field" || start == "tap") {
-    MeanFieldRequest request;
-    request.tap = start == "tap";
-    request.seed = seed;
-    return round_per_agv(problem, solve_mean_field(qubo, request).magnetization);
-  }
-  SolverOptions options;
-  options.reads = start_reads;
-  options.threads = 1;
-  options.submission = "whole";
-  return run_annealer(start == "forward-best" ? "sqa-forward" : "sa-onehot", problem, options, seed).plan;
-}
-
-}  // namespace
-
 void run_initial_states(const InitialStatesConfig& config, const RunContext& context) {
   if (config.reads < 1) fail_input("--reads", "must be at least 1");
   if (config.start_reads < 1) fail_input("initial-states", "start_reads: must be at least 1");
-  for (const std::string& start : config.starts)
-    if (std::find(known_starts().begin(), known_starts().end(), start) == known_starts().end())
-      fail_input("initial-states", "unknown start \"" + start + "\"");
+  for (const std::string& start : config.starts) check_reverse_start(start, "initial-states");
   const std::vector<SampledProblem> set = sample_problem_set(config.problems, context.seed);
   struct Job {
     const SampledProblem* sampled;
@@ -94,8 +50,10 @@ void run_initial_states(const InitialStatesConfig& config, const RunContext& con
     const Qubo qubo = build_qubo(problem);
     const std::uint64_t key = static_cast<std::uint64_t>(job.sampled->agvs) * 1000 + job.sampled->index;
     const auto start_begin = std::chrono::steady_clock::now();
-    const std::vector<std::uint8_t> x =
-        start_state(job.start, problem, qubo, config.start_reads, stream_seed(context.seed, "initial-state-" + job.start, key));
+    SolverOptions start_options;
+    start_options.threads = 1;
+    const std::vector<std::uint8_t> x = reverse_start_state(job.start, problem, qubo, start_options, config.start_reads,
+                                                            stream_seed(context.seed, "initial-state-" + job.start, key));
     const double start_wall_us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start_begin).count();
     const Assignment plan = from_variables(problem, x);

@@ -6,6 +6,7 @@
 
 #include "experiments/benchmarks.hpp"
 #include "samplers/metrics.hpp"
+#include "routing/qubo.hpp"
 #include "solvers/annealers.hpp"
 #include "solvers/exact.hpp"
 #include "util/progress.hpp"
@@ -77,20 +78,34 @@ void run_quality_bench(const QualityBenchConfig& flags, std::FILE* out) {
                periods.size(), flags.solve_seed);
   }
 
-  fmt::print(out, "| solver | settings | periods | optimum share | mean ms / period | p99 ms / period |\n");
-  fmt::print(out, "|---|---|---:|---:|---:|---:|\n");
+  // Reverse annealers also get where their reads end on the periods whose start is not optimal,
+  // the only ones where the anneal has something to find: same (the start), ground (an
+  // optimum), other; shares of those periods' reads (samplers/metrics.hpp).
+  fmt::print(out, "| solver | settings | periods | optimum share | mean ms / period | p99 ms / period | "
+                  "start not optimal | optimum share there | reads same / ground / other there |\n");
+  fmt::print(out, "|---|---|---:|---:|---:|---:|---:|---:|---|\n");
   for (std::size_t s = 0; s < solvers.size(); ++s) {
     ProgressBar bar(flags.solvers[s], static_cast<int>(periods.size()));
     std::vector<double> ms;
-    int hits = 0;
+    int hits = 0, hard = 0, hard_hits = 0;
+    double same = 0, ground = 0, other = 0;  // reads on the hard periods, summed shares
     for (std::size_t p = 0; p < periods.size(); ++p) {
       const auto started = std::chrono::steady_clock::now();
       const SolveOutcome outcome = solvers[s]->solve(periods[p].problem, derive_seed(flags.solve_seed, p));
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count());
       const RoutingProblem& problem = periods[p].problem;
-      if (is_valid_assignment(problem, outcome.assignment) && is_feasible(problem, outcome.assignment) &&
-          is_at_energy(objective(problem, outcome.assignment), periods[p].e_min))
-        ++hits;
+      const bool hit = is_valid_assignment(problem, outcome.assignment) && is_feasible(problem, outcome.assignment) &&
+                       is_at_energy(objective(problem, outcome.assignment), periods[p].e_min);
+      hits += hit;
+      if (outcome.initial_state && outcome.samples) {
+        const Assignment start = from_variables(problem, *outcome.initial_state);
+        if (!is_at_energy(objective(problem, start), periods[p].e_min)) {
+          ++hard;
+          hard_hits += hit;
+          const SampleMetrics m = compute_metrics(*outcome.samples, periods[p].e_min, outcome.initial_state.get());
+          if (m.shares) same += m.shares->same, ground += m.shares->ground, other += m.shares->other;
+        }
+      }
       bar.update(static_cast<int>(p + 1), fmt::format("{} at optimum", hits));
     }
     bar.finish();
@@ -98,9 +113,14 @@ void run_quality_bench(const QualityBenchConfig& flags, std::FILE* out) {
     for (double t : ms) mean += t;
     if (!ms.empty()) mean /= static_cast<double>(ms.size());
     const double share = periods.empty() ? 0 : 100.0 * hits / static_cast<double>(periods.size());
-    fmt::print(out, "| {} | {} | {} | {:.1f} % | {:.1f} | {:.1f} |\n", flags.solvers[s],
-               settings[s], periods.size(), share, mean,
-               percentile(ms, 0.99));
+    std::string hard_cells = "— | — | —";
+    if (hard > 0)
+      hard_cells = fmt::format("{} | {:.1f} % | {:.3f} / {:.3f} / {:.3f}", hard, 100.0 * hard_hits / hard, same / hard,
+                               ground / hard, other / hard);
+    else if (solver_info(flags.solvers[s]).reverse)
+      hard_cells = "0 | — | —";
+    fmt::print(out, "| {} | {} | {} | {:.1f} % | {:.1f} | {:.1f} | {} |\n", flags.solvers[s], settings[s], periods.size(),
+               share, mean, percentile(ms, 0.99), hard_cells);
     std::fflush(out);
   }
 }

@@ -11,10 +11,10 @@ TableConfig table_config(Scale scale, std::optional<int> reads) {
   TableConfig config;
   switch (scale) {
     case Scale::smoke:
-      config.agvs = 8, config.periods = 8, config.runs = 2, config.reads = 8;
+      config.agvs = 8, config.periods = 8, config.runs = 2, config.reads = 8, config.reverse_starts = {"tap"};
       break;
     case Scale::quick:
-      config.periods = 60, config.runs = 2, config.reads = 16;
+      config.periods = 60, config.runs = 2, config.reads = 16, config.reverse_starts = {"forward-best", "mean-field"};
       break;
     case Scale::full:
       config.reads = 20;  // the paper: 1000

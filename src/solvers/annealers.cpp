@@ -12,7 +12,9 @@
 #include "samplers/sa.hpp"
 #include "samplers/sqa.hpp"
 #include "solvers/greedy.hpp"
+#include "solvers/reverse_start.hpp"
 #include "util/errors.hpp"
+#include "util/rng.hpp"
 
 namespace agvroute {
 
@@ -144,9 +146,15 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
   if (!is_annealer(name)) fail_input("--solver", "\"" + name + "\" is not an annealing sampler");
   const SolverInfo& info = solver_info(name);
   AnnealerRun run;
-  if (info.reverse) run.initial_state = to_variables(problem, make_solver(info.start, {})->solve(problem, seed).assignment);
   const PenaltyScheme penalties = penalty_scheme(options.penalties);
   const Qubo qubo = build_qubo(problem, penalties);
+  if (info.reverse) {
+    const std::string start = options.reverse_start.empty() ? info.start : options.reverse_start;
+    // The heuristics' starts keep the period's seed (as before); a sampled start its own stream.
+    const bool heuristic = start == "greedy" || start == "greedy-paper";
+    run.initial_state = reverse_start_state(start, problem, qubo, options, options.reads,
+                                            heuristic ? seed : derive_seed(seed, 0x5eed5a17));
+  }
   if (submission.by_components) {
     if (!options.reinitialize_state)
       fail_input("--no-reinitialize-state", "chained reads need the whole problem, not one per component");
@@ -182,6 +190,7 @@ void check_annealer_options(const std::string& name, const SolverOptions& option
   if (options.threads < 1) fail_input("--threads", "must be at least 1");
   penalty_scheme(options.penalties);
   const bool reverse = is_reverse_annealer(name);
+  if (reverse && !options.reverse_start.empty()) check_reverse_start(options.reverse_start, "--reverse-start");
   if (submission.by_components && !options.reinitialize_state)
     fail_input("--no-reinitialize-state", "chained reads need the whole problem, not one per component");
   AnnealSchedule schedule = reverse ? AnnealSchedule::reverse(options.reversal_distance, options.pause_us)

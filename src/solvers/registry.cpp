@@ -68,7 +68,7 @@ std::vector<std::string> annealer_flags(SamplerKind sampler, bool reverse) {
     flags.insert(flags.end(), {"--sweeps-per-us", "--temperature-mk", "--trotter", "--worldline-kappa"});
   else
     flags.push_back("--sweeps");
-  if (reverse) flags.insert(flags.end(), {"--reversal-distance", "--pause-us", "--no-reinitialize-state"});
+  if (reverse) flags.insert(flags.end(), {"--reversal-distance", "--pause-us", "--no-reinitialize-state", "--reverse-start"});
   return flags;
 }
 

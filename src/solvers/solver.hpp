@@ -25,6 +25,8 @@ struct SolverOptions {
   double worldline_kappa = 1;      // sqa: worldline moves at min(1, kappa (beta A/2)^2); 0 = local moves only
   int sweeps = 0;                  // sa / sa-onehot: sweeps per read (0 = default)
   bool reinitialize_state = true;  // reverse anneal: every read starts from the initial state
+  // Reverse annealers: where the anneal starts (solvers/reverse_start.hpp); "" = the registry's.
+  std::string reverse_start;
   std::string anneal_schedule;     // [[t_us, s], ...] as JSON text; empty = the mode's default
   // How an annealer is given a period (solvers/annealers.hpp): "" = the solver's own way,
   // "whole", "components" or "components-relative".

@@ -5,6 +5,7 @@
 #include "testing/cli_runner.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <regex>
 #include <string>
@@ -35,4 +36,22 @@ TEST(BenchQualityCli, BadSubmissionIsAnInputError) {
   const CommandResult r = run_cli("bench quality --submission sideways");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("--submission: sideways"), std::string::npos) << r.output;
+}
+
+TEST(BenchQualityCli, ReverseRowsCountThePeriodsWhoseStartIsNotOptimal) {
+  // sqa-reverse starts from the greedy plan: its "start not optimal" count is the number of
+  // periods greedy misses, and its same/ground/other shares there sum to 1.
+  const CommandResult r = run_cli(
+      "bench quality --agvs 20 --iterations 20 --seed 3 --solvers greedy,sqa-reverse --reads 4 --trotter 4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::smatch greedy, reverse;
+  ASSERT_TRUE(std::regex_search(r.output, greedy, std::regex(R"(\| greedy \| - \| (\d+) \| ([0-9.]+) % \|)"))) << r.output;
+  ASSERT_TRUE(std::regex_search(
+      r.output, reverse,
+      std::regex(R"(\| sqa-reverse \|[^\n]*\| (\d+) \| ([0-9.]+) % \| ([0-9.]+) / ([0-9.]+) / ([0-9.]+) \|)")))
+      << r.output;
+  const int periods = std::stoi(greedy[1]);
+  const int greedy_hits = static_cast<int>(std::lround(std::stod(greedy[2]) * periods / 100.0));
+  EXPECT_EQ(std::stoi(reverse[1]), periods - greedy_hits) << r.output;
+  EXPECT_NEAR(std::stod(reverse[3]) + std::stod(reverse[4]) + std::stod(reverse[5]), 1.0, 0.002) << r.output;
 }
