@@ -9,6 +9,7 @@
 #include "commands/flag_checks.hpp"
 #include "experiments/scale_bench.hpp"
 #include "plant/generate.hpp"
+#include "routing/guided_search.hpp"
 #include "util/errors.hpp"
 #include "util/files.hpp"
 
@@ -20,6 +21,7 @@ struct ScaleFlags {
   experiments::ScaleBenchConfig config;
   std::string plant_file, baseline_file;
   int threads = 1;
+  bool closure_rows = true;
 };
 
 void run_scale(ScaleFlags flags) {
@@ -60,6 +62,7 @@ void run_scale(ScaleFlags flags) {
     return Plant::from_json(generate_plant(o), "kiva");
   }();
   config.simulation.candidates.threads = flags.threads;
+  set_closure_rows(flags.closure_rows);
   config.solver_options.threads = flags.threads;
   experiments::run_scale_bench(plant, config, stdout);
 }
@@ -85,6 +88,10 @@ void add_bench_scale_command(CLI::App& app) {
       ->capture_default_str()->check(finite_number(0, kMaxTimeLimitS, true));
   cmd->add_option("--reads", c.solver_options.reads, "sa-onehot and other annealers: reads per problem")
       ->capture_default_str()->check(whole_number(1, kMaxReads));
+  cmd->add_option("--closure-rows", flags->closure_rows,
+                  "an AGV with closed arcs gets its goal's distance rows under them as its searches' heuristic; "
+                  "false: searches guided by the plant's table (the same routes, slower)")
+      ->capture_default_str();
   cmd->add_option("--threads", flags->threads, "threads building candidates (and annealing); results do not depend on it")
       ->capture_default_str()->check(whole_number(1, kMaxThreads));
   cmd->callback([flags] { run_scale(*flags); });

@@ -171,6 +171,9 @@ bool contains(const std::vector<int>& values, int value) {
   return std::find(values.begin(), values.end(), value) != values.end();
 }
 
+// What a closed arc weighs in the route searches: more than any way round.
+constexpr long kClosedRouteWeight = 1 << 20;
+
 // One AGV's candidate routes under construction: distinct prefixes of the paths offered,
 // stay put first, each cut before a closed arc and never ending on a no-stop node. A group
 // holds a few dozen short prefixes at most: a linear scan finds repeats.
@@ -208,16 +211,19 @@ class PrefixSet {
 // where there is no way round (and the route is then cut before them). The searches are
 // guided by the distance table (routing/guided_search.hpp): route 1 of an AGV without closed
 // arcs is a walk down the table.
+// With closed arcs, `row` is the goal's distance row under them (closed arcs at the route
+// search's weight), the searches' exact heuristic: route 1 is then a walk down it.
 void add_goal_routes(const Plant& plant, const DistanceTable& distances, const AgvPlanState& agv,
                      const CandidateOptions& options, const std::vector<RouteRestrictions::ClosedArc>& closed_arcs,
-                     bool aware, ArcSurcharges& extra, PrefixSet& routes) {
+                     bool aware, WeightedRow* row, ArcSurcharges& extra, PrefixSet& routes) {
   if (agv.goal < 0 || agv.goal == agv.node) return;
   const int penalty = options.overlap_penalty > 0 ? options.overlap_penalty : 2 * options.horizon;
   extra.clear();
-  for (const auto& c : closed_arcs) extra.raise_to(c.arc, 1 << 20);
+  for (const auto& c : closed_arcs) extra.raise_to(c.arc, kClosedRouteWeight);
   for (int k = 0; k < options.candidates; ++k) {
     std::vector<int> path =
-        guided_shortest_path(plant, distances, agv.node, agv.goal, extra, options.horizon + 1).nodes;
+        row ? guided_shortest_path(plant, *row, agv.node, extra, options.horizon + 1).nodes
+            : guided_shortest_path(plant, distances, agv.node, agv.goal, extra, options.horizon + 1).nodes;
     if (path.size() < 2) break;
     // A pick-up reached before the period ends: the route goes on towards the drop-off, as the
     // AGV will, instead of standing out the period's last steps (deadlock-aware objective).
@@ -242,14 +248,17 @@ void add_goal_routes(const Plant& plant, const DistanceTable& distances, const A
 // The group's costs: weight * d* (with the closed arcs priced in), idle AGVs pay per arc moved;
 // then what the restrictions add.
 // With closed arcs, d* is a guided search per route end under the surcharges.
+// `row`: the goal's distance row under the surcharges (so d* is a look-up), or null.
 std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable& distances, const AgvPlanState& agv,
                                          const CandidateOptions& options, const ArcSurcharges& surcharge,
-                                         bool restricted, bool aware, std::vector<std::vector<int>>& prefixes) {
+                                         WeightedRow* row, bool restricted, bool aware,
+                                         std::vector<std::vector<int>>& prefixes) {
   std::vector<long> constrained;  // d* at each prefix's end with the closed arcs priced in
   if (restricted && agv.goal >= 0) {
     std::vector<int> ends;
     for (const auto& prefix : prefixes) ends.push_back(prefix.back());
-    constrained = guided_distances(plant, distances, ends, agv.goal, surcharge);
+    constrained = row ? guided_distances(plant, *row, ends, surcharge)
+                      : guided_distances(plant, distances, ends, agv.goal, surcharge);
   }
   std::size_t next_end = 0;
   auto remaining = [&](const std::vector<int>& route) -> double {
@@ -283,27 +292,48 @@ std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable
   return group;
 }
 
-// One AGV's priced candidate routes. `closed`, `surcharge` and `extra` are the caller's
-// scratch (empty on entry and on return).
+// One AGV's scratch, kept per thread: arcs closed to it, their d* surcharges and their route
+// search weights, the searches' extra weights, and its goal's rows under those closures.
+struct GroupScratch {
+  explicit GroupScratch(const Plant& plant)
+      : closed(plant.num_arcs()), surcharge(plant.num_arcs()), route_closed(plant.num_arcs()),
+        extra(plant.num_arcs()), route_row(plant), surcharge_row(plant) {}
+  ArcSurcharges closed, surcharge, route_closed, extra;
+  WeightedRow route_row, surcharge_row;
+};
+
+// One AGV's priced candidate routes. The scratch's surcharges are empty on entry and on return.
+// An AGV with closed arcs gets its goal's distance rows under them (each a reverse search that
+// goes only as far as asked: far cheaper than searches guided by a table that does not know the
+// closures).
 std::vector<CandidateRoute> agv_group(const Plant& plant, const DistanceTable& distances, const AgvPlanState& agv,
                                       const CandidateOptions& options, const std::vector<int>& to_two_way,
-                                      const std::vector<bool>& occupied, ArcSurcharges& closed,
-                                      ArcSurcharges& surcharge, ArcSurcharges& extra) {
+                                      const std::vector<bool>& occupied, GroupScratch& scratch) {
   const bool aware = options.objective == Objective::deadlock_aware;
   const RouteRestrictions& r = agv.restrictions;
   const bool restricted = aware && !r.closed_arcs.empty();
   const std::vector<RouteRestrictions::ClosedArc> none;
   const auto& closed_arcs = restricted ? r.closed_arcs : none;
+  ArcSurcharges &closed = scratch.closed, &surcharge = scratch.surcharge, &extra = scratch.extra;
   for (const auto& c : closed_arcs) {
     closed.raise_to(c.arc, 1);
     surcharge.raise_to(c.arc, c.surcharge);
+    scratch.route_closed.raise_to(c.arc, kClosedRouteWeight);
+  }
+  const bool rows = closure_rows() && restricted && agv.goal >= 0;
+  if (rows) scratch.surcharge_row.compute(agv.goal, surcharge, agv.node);
+  WeightedRow* surcharge_row = rows ? &scratch.surcharge_row : nullptr;
+  WeightedRow* route_row = nullptr;
+  if (rows && !(aware && r.immobile) && agv.goal != agv.node) {
+    scratch.route_row.compute(agv.goal, scratch.route_closed, agv.node);
+    route_row = &scratch.route_row;
   }
   PrefixSet routes(plant, agv, closed, restricted, aware);
   std::vector<CandidateRoute> group;
   if (aware && r.immobile) {  // broken down: it stays where it is
-    group = priced_group(plant, distances, agv, options, surcharge, restricted, aware, routes.prefixes());
+    group = priced_group(plant, distances, agv, options, surcharge, surcharge_row, restricted, aware, routes.prefixes());
   } else {
-    add_goal_routes(plant, distances, agv, options, closed_arcs, aware, extra, routes);
+    add_goal_routes(plant, distances, agv, options, closed_arcs, aware, route_row, extra, routes);
     // Evasion and siding routes only where roads are two-way: on one-way roads nobody meets
     // head-on, and there the extra routes only cost tasks (docs/deadlocks.md).
     const bool near_two_way = aware && to_two_way[agv.node] >= 0 && to_two_way[agv.node] <= options.horizon;
@@ -317,10 +347,11 @@ std::vector<CandidateRoute> agv_group(const Plant& plant, const DistanceTable& d
     const bool needs_a_way_out = agv.goal >= 0 ? agv.blocked || agv.stall_periods > 0 : agv.in_the_way;
     if (near_two_way && options.evasion_routes && needs_a_way_out)
       for (const auto& path : evasion_paths(plant, distances, agv, occupied, options.horizon)) routes.add(path);
-    group = priced_group(plant, distances, agv, options, surcharge, restricted, aware, routes.prefixes());
+    group = priced_group(plant, distances, agv, options, surcharge, surcharge_row, restricted, aware, routes.prefixes());
   }
   closed.clear();
   surcharge.clear();
+  scratch.route_closed.clear();
   return group;
 }
 
@@ -339,10 +370,9 @@ RoutingProblem build_problem(const Plant& plant, const DistanceTable& distances,
   for (int i = 0; i < n; ++i) problem.agv_ids.push_back(i);
   // Every AGV's group depends on the fleet alone, so any split over threads gives the same problem.
   auto build_range = [&](int begin, int end) {
-    ArcSurcharges closed(plant.num_arcs()), surcharge(plant.num_arcs()), extra(plant.num_arcs());
+    GroupScratch scratch(plant);
     for (int i = begin; i < end; ++i)
-      problem.routes[i] =
-          agv_group(plant, distances, fleet[i], options, to_two_way, occupied, closed, surcharge, extra);
+      problem.routes[i] = agv_group(plant, distances, fleet[i], options, to_two_way, occupied, scratch);
   };
   const int threads = std::clamp(options.threads, 1, std::max(1, n / 64));
   if (threads == 1) {

@@ -1,6 +1,8 @@
 #include "routing/guided_search.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <limits>
 
 namespace agvroute {
@@ -23,6 +25,21 @@ void ArcSurcharges::clear() {
 }
 
 namespace {
+
+// The heuristic's row: the plant's table (exact for unit arcs) or a WeightedRow (exact for arcs
+// of weight 1 + base(a)). An arc is tight when it lies on a shortest path by the row.
+struct PlainRow {
+  const int* row;
+  long operator[](int v) const { return row[v]; }
+  long base(int) const { return 0; }
+  bool unreachable(int v) const { return row[v] >= DistanceTable::kUnreachable; }
+};
+struct WeightedRowView {
+  WeightedRow* row;
+  long operator[](int v) const { return row->at(v); }
+  long base(int a) const { return row->base().extra(a); }
+  bool unreachable(int v) const { return row->at(v) >= WeightedRow::kUnreachable; }
+};
 
 struct Item {
   long f, g;
@@ -75,7 +92,8 @@ Scratch& scratch() {
 // With no extra weight: the shortest path a Dijkstra search from `from` would return (each
 // node reached from its lowest-numbered predecessor on a shortest path), found in the table's
 // shortest-path DAG from `from` alone.
-GuidedPath dag_path(const Plant& plant, const int* row, int from, int goal, int max_nodes, Scratch& s) {
+template <class Row>
+GuidedPath dag_path(const Plant& plant, const Row& row, int from, int goal, int max_nodes, Scratch& s) {
   GuidedPath result;
   result.length = row[from];
   s.stack.assign(1, {from, 0});
@@ -85,7 +103,7 @@ GuidedPath dag_path(const Plant& plant, const int* row, int from, int goal, int 
     s.stack.pop_back();
     for (int a : plant.out_arcs(u)) {
       const int w = plant.arc(a).to;
-      if (row[w] == row[u] - 1 && s.seen[w] != s.now) {
+      if (row[w] == row[u] - 1 - row.base(a) && s.seen[w] != s.now) {
         s.seen[w] = s.now;
         s.stack.push_back({w, 0});
       }
@@ -94,10 +112,12 @@ GuidedPath dag_path(const Plant& plant, const int* row, int from, int goal, int 
   std::vector<int>& nodes = result.nodes;
   for (int w = goal; w != from;) {
     nodes.push_back(w);
-    int pred = -1;
+    int pred = -1;  // least distance from `from` (the largest row value), then the lowest number
     for (int a : plant.in_arcs(w)) {
       const int u = plant.arc(a).from;
-      if (s.seen[u] == s.now && row[u] == row[w] + 1 && (pred < 0 || u < pred)) pred = u;
+      if (s.seen[u] == s.now && row[u] == row[w] + 1 + row.base(a) &&
+          (pred < 0 || std::pair(-row[u], u) < std::pair(-row[pred], pred)))
+        pred = u;
     }
     w = pred;
   }
@@ -113,22 +133,26 @@ namespace {
 
 // The search; `session`: same goal and weights as the previous call on this thread, whose
 // findings (clean nodes, exact distances) then still hold.
-GuidedPath search(const Plant& plant, const DistanceTable& distances, int from, int goal, const ArcSurcharges& extra,
-                  int max_nodes, bool session) {
+template <class Row>
+GuidedPath search(const Plant& plant, const Row& row, int from, int goal, const ArcSurcharges& extra, int max_nodes,
+                  bool session) {
   GuidedPath result;
-  const int* row = distances.row(goal);
-  if (row[from] >= DistanceTable::kUnreachable) return result;
-  if (extra.arcs().empty() && max_nodes <= 0) return {row[from], {}};
+  if (row.unreachable(from)) return result;
+  // Dearer arcs: those whose weight exceeds what the row was computed with.
+  bool any_dear = false;
+  for (int a : extra.arcs()) any_dear = any_dear || extra.extra(a) > row.base(a);
+  if (!any_dear && max_nodes <= 0) return {row[from], {}};
   Scratch& s = scratch();
   s.begin(plant.num_nodes(), session);
-  if (extra.arcs().empty()) return dag_path(plant, row, from, goal, max_nodes, s);
+  if (!any_dear) return dag_path(plant, row, from, goal, max_nodes, s);
   const int n = plant.num_nodes();  // heap items v >= n: reach the goal from v - n at its known distance
   // A node is clean when some shortest path from it (by the table) takes no dearer arc: then
   // the table's distance is exact from there. Nodes closer to the goal than every dearer arc's
   // tail are clean by the preferred path; the others are judged by a depth-first search of the
   // table's shortest-path DAG, remembered for the rest of this search (next: the way on).
-  int nearest_dear = std::numeric_limits<int>::max();
-  for (int a : extra.arcs()) nearest_dear = std::min(nearest_dear, row[plant.arc(a).from]);
+  long nearest_dear = std::numeric_limits<long>::max();
+  for (int a : extra.arcs())
+    if (extra.extra(a) > row.base(a)) nearest_dear = std::min(nearest_dear, row[plant.arc(a).from]);
   auto plainly_clean = [&](int v) { return v == goal || row[v] < nearest_dear; };
   auto is_clean = [&](int v) {
     if (plainly_clean(v)) return true;
@@ -145,7 +169,7 @@ GuidedPath search(const Plant& plant, const DistanceTable& distances, int from, 
       }
       const int a = out[k++];
       const int w = plant.arc(a).to;
-      if (row[w] != row[u] - 1 || extra.extra(a) > 0) continue;
+      if (row[w] != row[u] - 1 - row.base(a) || extra.extra(a) > row.base(a)) continue;
       const bool w_clean = plainly_clean(w) || (s.judged[w] == s.memo && s.clean[w]);
       if (w_clean) {
         s.next[u] = w;
@@ -197,7 +221,7 @@ GuidedPath search(const Plant& plant, const DistanceTable& distances, int from, 
     }
     for (int a : plant.out_arcs(v)) {
       const int w = plant.arc(a).to;
-      if (row[w] >= DistanceTable::kUnreachable || s.settled[w] == s.now) continue;
+      if (row.unreachable(w) || s.settled[w] == s.now) continue;
       const long ng = item.g + 1 + extra.extra(a);
       if (s.seen[w] != s.now || ng < s.g[w]) {
         s.seen[w] = s.now;
@@ -229,7 +253,7 @@ GuidedPath search(const Plant& plant, const DistanceTable& distances, int from, 
     s.settled[v] = s.now;
     for (int a : plant.out_arcs(v)) {
       const int w = plant.arc(a).to;
-      if (row[w] >= DistanceTable::kUnreachable || s.settled[w] == s.now) continue;
+      if (row.unreachable(w) || s.settled[w] == s.now) continue;
       const long ng = item.g + 1 + extra.extra(a);
       if (ng + row[w] > L) continue;
       if (s.seen[w] != s.now || ng < s.g[w]) {
@@ -261,15 +285,145 @@ GuidedPath search(const Plant& plant, const DistanceTable& distances, int from, 
 
 GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distances, int from, int goal,
                                 const ArcSurcharges& extra, int max_nodes) {
-  return search(plant, distances, from, goal, extra, max_nodes, false);
+  return search(plant, PlainRow{distances.row(goal)}, from, goal, extra, max_nodes, false);
 }
 
 std::vector<long> guided_distances(const Plant& plant, const DistanceTable& distances, const std::vector<int>& from,
                                    int goal, const ArcSurcharges& extra) {
   std::vector<long> out;
   for (std::size_t k = 0; k < from.size(); ++k)
-    out.push_back(search(plant, distances, from[k], goal, extra, 0, k > 0).length);
+    out.push_back(search(plant, PlainRow{distances.row(goal)}, from[k], goal, extra, 0, k > 0).length);
   return out;
+}
+
+GuidedPath guided_shortest_path(const Plant& plant, WeightedRow& row, int from, const ArcSurcharges& extra,
+                                int max_nodes) {
+  return search(plant, WeightedRowView{&row}, from, row.goal(), extra, max_nodes, false);
+}
+
+std::vector<long> guided_distances(const Plant& plant, WeightedRow& row, const std::vector<int>& from,
+                                   const ArcSurcharges& extra) {
+  std::vector<long> out;
+  const WeightedRowView view{&row};
+  for (std::size_t k = 0; k < from.size(); ++k) out.push_back(search(plant, view, from[k], row.goal(), extra, 0, k > 0).length);
+  return out;
+}
+
+namespace {
+std::atomic<bool> closure_rows_on{true};
+}  // namespace
+
+void set_closure_rows(bool on) { closure_rows_on = on; }
+bool closure_rows() { return closure_rows_on; }
+
+// Dial's buckets (Dial 1969) for keys up to kNear ahead, a binary heap for the rest (closed
+// arcs), each node settled once at its least distance. The key is distance + bound: the bound
+// changes by at most 1 along an arc and never overestimates, so keys never decrease along the
+// search and every node settled is exact.
+namespace {
+constexpr long kNear = 62, kBuckets = kNear + 2;
+bool far_later(const std::pair<long, int>& x, const std::pair<long, int>& y) { return x > y; }
+double manhattan(const Node& a, const Node& b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y); }
+}  // namespace
+
+WeightedRow::WeightedRow(const Plant& plant) : plant_(plant) {
+  const int n = plant.num_nodes();
+  in_begin_.assign(1, 0);
+  for (int v = 0; v < n; ++v) {
+    for (int a : plant.in_arcs(v)) {
+      in_from_.push_back(plant.arc(a).from);
+      in_arc_.push_back(a);
+      reach_ = std::max(reach_, manhattan(plant.node(plant.arc(a).from), plant.node(v)));
+    }
+    in_begin_.push_back(static_cast<int>(in_from_.size()));
+    xy_.push_back(plant.node(v).x);
+    xy_.push_back(plant.node(v).y);
+  }
+  scale_ = (1 - 1e-9) / reach_;
+  buckets_.resize(kBuckets);
+}
+
+long WeightedRow::bound(int node) const {
+  if (toward_ < 0) return 0;
+  // Every arc covers at most reach_; scale_ is shaved so that rounding never makes the bound too large.
+  return static_cast<long>((std::abs(xy_[2 * node] - tx_) + std::abs(xy_[2 * node + 1] - ty_)) * scale_);
+}
+
+void WeightedRow::compute(int goal, const ArcSurcharges& base, int toward) {
+  goal_ = goal;
+  toward_ = toward;
+  base_ = &base;
+  const int n = plant_.num_nodes();
+  if (static_cast<int>(row_.size()) != n || now_ >= std::numeric_limits<unsigned>::max() - 2) {
+    row_.assign(n, kUnreachable);
+    seen_.assign(n, 0);
+    now_ = 0;
+  }
+  now_ += 2;  // seen_[v] == now_: row_[v] is an upper bound; now_ + 1: exact (settled)
+  for (auto& b : buckets_) b.clear();
+  far_.clear();
+  if (toward >= 0) {
+    tx_ = plant_.node(toward).x;
+    ty_ = plant_.node(toward).y;
+  }
+  key_ = bound(goal);
+  cursor_ = 0;
+  row_[goal] = 0;
+  seen_[goal] = now_;
+  buckets_[key_ % kBuckets].push_back(goal);
+}
+
+bool WeightedRow::settle_next() {
+  while (true) {
+    std::vector<int>& bucket = buckets_[key_ % kBuckets];
+    int v = -1;
+    while (v < 0 && cursor_ < bucket.size()) {  // the bucket may grow meanwhile: an arc can keep the key
+      const int u = bucket[cursor_++];
+      if (seen_[u] == now_ && row_[u] + bound(u) == key_) v = u;
+    }
+    while (v < 0 && !far_.empty() && far_.front().first == key_) {
+      std::pop_heap(far_.begin(), far_.end(), far_later);
+      const int u = far_.back().second;
+      far_.pop_back();
+      if (seen_[u] == now_ && row_[u] + bound(u) == key_) v = u;
+    }
+    if (v >= 0) {
+      seen_[v] = now_ + 1;
+      const long dv = row_[v];
+      for (int k = in_begin_[v]; k < in_begin_[v + 1]; ++k) {
+        const int u = in_from_[k];
+        const long nd = dv + 1 + base_->extra(in_arc_[k]);
+        if (seen_[u] == now_ + 1 || (seen_[u] == now_ && nd >= row_[u])) continue;
+        row_[u] = nd;
+        seen_[u] = now_;
+        const long key = nd + bound(u);  // in [key_, key_ + weight + 1]
+        if (key - key_ <= kNear) {
+          buckets_[key % kBuckets].push_back(u);
+        } else {
+          far_.push_back({key, u});
+          std::push_heap(far_.begin(), far_.end(), far_later);
+        }
+      }
+      return true;
+    }
+    bucket.clear();
+    cursor_ = 0;
+    long next = -1;  // the next key with anything queued: a bucket within kNear, else the heap's least
+    for (long k = 1; k <= kNear; ++k)
+      if (!buckets_[(key_ + k) % kBuckets].empty()) {
+        next = key_ + k;
+        break;
+      }
+    if (!far_.empty() && (next < 0 || far_.front().first < next)) next = far_.front().first;
+    if (next < 0) return false;
+    key_ = next;
+  }
+}
+
+long WeightedRow::at(int node) {
+  while (seen_[node] != now_ + 1)
+    if (!settle_next()) return kUnreachable;
+  return row_[node];
 }
 
 }  // namespace agvroute

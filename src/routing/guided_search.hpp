@@ -10,8 +10,14 @@
 //     the path is walked back from the goal.
 //   - A distance alone stops at the first node from which a shortest path by the table takes
 //     no dearer arc (a depth-first search of the table's DAG): from there the table is exact.
+// An AGV with closed arcs (traffic blocks shut for it) gets its goal's row recomputed under them
+// (WeightedRow: one reverse search over the plant, Dial's buckets, Dial 1969); guided by that
+// exact row instead of the table, its searches give the same results without exploring the
+// detour region round the closures: route 1 is a walk down the row and d* a look-up.
 // Each thread keeps its own scratch arrays, reset by generation stamps, so a search costs what
 // it visits, not the size of the plant.
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "plant/plant.hpp"
@@ -33,6 +39,40 @@ class ArcSurcharges {
   std::vector<int> touched_;
 };
 
+// The distance from every node to `goal` when arc a costs 1 + base.extra(a): a reverse search,
+// run lazily (only as far as the nodes asked for) and, given a node to head for, ordered as an A*
+// search towards it (the plant's coordinates bound the distance from there), so that the region
+// between the two is settled first. Every value returned is exact either way. With an AGV's
+// closed arcs as `base`, an exact heuristic for its searches: those that add no weight beyond
+// `base` become walks down the row. `base` must outlive the row's use and stay unchanged.
+class WeightedRow {
+ public:
+  static constexpr long kUnreachable = std::numeric_limits<long>::max() / 4;
+  explicit WeightedRow(const Plant& plant);
+  void compute(int goal, const ArcSurcharges& base, int toward = -1);  // starts the row over
+  long at(int node);  // the distance to the goal, kUnreachable if there is no way
+  int goal() const { return goal_; }
+  const ArcSurcharges& base() const { return *base_; }
+
+ private:
+  bool settle_next();  // settles the next node; false when none is left
+  long bound(int node) const;  // a lower bound of the distance from `toward_` to `node`
+  const Plant& plant_;
+  double reach_ = 1;  // the longest arc, in coordinate units (|dx| + |dy|)
+  double scale_ = 1, tx_ = 0, ty_ = 0;  // bound = (|x - tx| + |y - ty|) * scale
+  std::vector<int> in_begin_, in_from_, in_arc_;  // the plant's in-arcs, flat: [in_begin_[v], in_begin_[v + 1])
+  std::vector<double> xy_;  // node coordinates, x then y
+  int goal_ = -1, toward_ = -1;
+  const ArcSurcharges* base_ = nullptr;
+  std::vector<long> row_;  // exact where seen_ is now_ + 1, an upper bound where it is now_
+  std::vector<unsigned> seen_;
+  unsigned now_ = 0;
+  std::vector<std::vector<int>> buckets_;  // [key % size], key = distance + bound
+  std::vector<std::pair<long, int>> far_;  // (key, node), a heap
+  long key_ = 0;
+  std::size_t cursor_ = 0;
+};
+
 struct GuidedPath {
   long length = -1;        // -1: the goal cannot be reached
   std::vector<int> nodes;  // the path's first `max_nodes` nodes (node indices), `from` first
@@ -47,5 +87,19 @@ GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distanc
 // what they learn about the goal, so nearby starts cost little more than one.
 std::vector<long> guided_distances(const Plant& plant, const DistanceTable& distances, const std::vector<int>& from,
                                    int goal, const ArcSurcharges& extra);
+
+// The same searches guided by a WeightedRow instead of the plant's table (goal: the row's),
+// with the same results; `extra` must weigh every arc at least as much as the row's base.
+GuidedPath guided_shortest_path(const Plant& plant, WeightedRow& row, int from, const ArcSurcharges& extra,
+                                int max_nodes);
+std::vector<long> guided_distances(const Plant& plant, WeightedRow& row, const std::vector<int>& from,
+                                   const ArcSurcharges& extra);
+
+// Whether build_problem (routing/candidates.hpp) gives an AGV with closed arcs its goal's rows
+// under them as its searches' heuristic: on by default. The problem is the same either way
+// (a test); off only measures what the rows save (`bench scale --closure-rows false`). Set it
+// before problems are built, not while they are.
+void set_closure_rows(bool on);
+bool closure_rows();
 
 }  // namespace agvroute

@@ -167,3 +167,110 @@ TEST(BuildProblem, SameProblemOnAnyNumberOfThreads) {
     EXPECT_EQ(build_problem(plant, table, fleet, options).to_json().dump(), one) << threads << " threads";
   }
 }
+
+namespace {
+
+// Random base weights (closed arcs: small surcharges, a plant's size, or a route search's 2^20)
+// and the same as dense weights.
+void random_closures(const Plant& plant, Rng& rng, int count, ArcSurcharges& base, std::vector<long>& dense) {
+  for (int k = 0; k < count; ++k) {
+    const int a = static_cast<int>(rng.below(plant.num_arcs()));
+    const int kind = static_cast<int>(rng.below(4));
+    const long w = kind == 0 ? (1 << 20) : kind == 1 ? plant.num_nodes() : 1 + static_cast<long>(rng.below(70));
+    base.add(a, w);
+    dense[a] += w;
+  }
+}
+
+}  // namespace
+
+// The row under closed arcs is the reverse Dijkstra's, node for node, whatever the weights
+// (small ones in the buckets, large ones in the heap).
+TEST(WeightedRow, IsTheDistanceUnderTheClosedArcs) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Plant plant = random_plant(seed + 20, seed % 2 ? 0.4 : 0.0);
+    Rng rng(seed);
+    WeightedRow row(plant);
+    for (int round = 0; round < 10; ++round) {
+      ArcSurcharges base(plant.num_arcs());
+      std::vector<long> dense(plant.num_arcs(), 0);
+      random_closures(plant, rng, static_cast<int>(rng.below(15)), base, dense);
+      const int goal = static_cast<int>(rng.below(plant.num_nodes()));
+      const int toward = round % 2 ? static_cast<int>(rng.below(plant.num_nodes())) : -1;  // A* order or not
+      row.compute(goal, base, toward);
+      const std::vector<long> exact = distances_to(plant, goal, dense);
+      for (int v = 0; v < plant.num_nodes(); ++v) {
+        const long expected = exact[v] == std::numeric_limits<long>::max() ? WeightedRow::kUnreachable : exact[v];
+        ASSERT_EQ(row.at(v), expected) << "seed " << seed << " round " << round << " node " << v;
+      }
+    }
+  }
+}
+
+// Guided by the row under the closed arcs, the searches return what they return guided by the
+// plant's table: the same paths (Dijkstra's tie-break) and the same distances, also when the
+// searches add weight beyond the row's (the penalty method's penalised arcs).
+TEST(WeightedRow, GuidesTheSearchesToTheSameResults) {
+  int compared = 0, walks = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const Plant plant = random_plant(seed + 30, seed % 2 ? 0.4 : 0.0);
+    const DistanceTable table(plant);
+    Rng rng(seed);
+    WeightedRow row(plant);
+    for (int round = 0; round < 12; ++round) {
+      ArcSurcharges base(plant.num_arcs()), extra(plant.num_arcs());
+      std::vector<long> dense(plant.num_arcs(), 0);
+      random_closures(plant, rng, 1 + static_cast<int>(rng.below(12)), base, dense);
+      for (int a : base.arcs()) extra.add(a, base.extra(a));
+      const bool penalised = round % 2 == 1;
+      for (int k = penalised ? 1 + static_cast<int>(rng.below(6)) : 0; k > 0; --k)
+        extra.add(static_cast<int>(rng.below(plant.num_arcs())), 1 + static_cast<long>(rng.below(6)));
+      const int goal = static_cast<int>(rng.below(plant.num_nodes()));
+      std::vector<int> starts;
+      for (int from = 0; from < plant.num_nodes(); from += 2) {
+        row.compute(goal, base, from % 4 == 0 ? from : -1);
+        const int all = plant.num_nodes() + 1;
+        const GuidedPath by_row = guided_shortest_path(plant, row, from, extra, all);
+        const GuidedPath by_table = guided_shortest_path(plant, table, from, goal, extra, all);
+        ASSERT_EQ(by_row.length, by_table.length) << "seed " << seed << " round " << round << " from " << from;
+        EXPECT_EQ(by_row.nodes, by_table.nodes) << "seed " << seed << " round " << round << " from " << from;
+        if (!penalised) walks += 1;
+        starts.push_back(from);
+        ++compared;
+      }
+      row.compute(goal, base, starts[0]);
+      EXPECT_EQ(guided_distances(plant, row, starts, extra), guided_distances(plant, table, starts, goal, extra));
+    }
+  }
+  EXPECT_GT(compared, 500);
+  EXPECT_GT(walks, 200);
+}
+
+// With the closures' rows (the default) or without, build_problem builds the same problem on
+// a kiva grid whose AGVs carry corridor-flow-like closures shared by the fleet, plus their own.
+TEST(BuildProblem, ClosureRowsBuildTheSameProblem) {
+  GenerateOptions o;
+  o.family = "kiva";
+  const Plant plant = Plant::from_json(generate_plant(o), "kiva");
+  const DistanceTable table(plant);
+  Rng rng(11);
+  std::vector<RouteRestrictions::ClosedArc> shared;
+  for (int k = 0; k < 60; ++k) shared.push_back({static_cast<int>(rng.below(plant.num_arcs())), 6});
+  std::vector<AgvPlanState> fleet(300);
+  for (AgvPlanState& agv : fleet) {
+    agv.node = static_cast<int>(rng.below(plant.num_nodes()));
+    agv.goal = rng.below(8) == 0 ? -1 : plant.stations()[rng.below(plant.stations().size())];
+    agv.blocked = rng.below(3) == 0;
+    if (rng.below(5) != 0) agv.restrictions.closed_arcs = shared;
+    if (rng.below(4) == 0)
+      agv.restrictions.closed_arcs.push_back({static_cast<int>(rng.below(plant.num_arcs())), plant.num_nodes()});
+    agv.restrictions.immobile = rng.below(20) == 0;
+  }
+  CandidateOptions options;
+  ASSERT_TRUE(closure_rows());  // on by default
+  const std::string with_rows = build_problem(plant, table, fleet, options).to_json().dump();
+  set_closure_rows(false);
+  const std::string without = build_problem(plant, table, fleet, options).to_json().dump();
+  set_closure_rows(true);
+  EXPECT_EQ(without, with_rows);
+}
