@@ -1,6 +1,7 @@
 // `agvroute bench robustness`: every solver over generated plants of every family, the repo's
 // plants and imported maps, against PIBT (experiments/benchmarks.hpp).
 #include <filesystem>
+#include <map>
 #include <memory>
 
 #include <fmt/format.h>
@@ -79,6 +80,20 @@ void add_bench_robustness_command(CLI::App& app) {
   cmd->add_option("--corridor-flow", sim.traffic.corridor_flow, "one direction at a time on single-lane corridors")
       ->capture_default_str();
   cmd->add_option("--sidings", sim.traffic.sidings, "siding routes and the yield rule")->capture_default_str();
+  cmd->add_option("--onward-past-pickup", sim.candidates.onward_past_pickup,
+                  "routes that reach the pick-up go on towards the drop-off")
+      ->capture_default_str();
+  cmd->add_option("--onward-past-dropoff", sim.candidates.onward_past_dropoff,
+                  "a loaded AGV's next task is reserved; routes that reach the drop-off go on towards its pick-up")
+      ->capture_default_str();
+  const std::map<std::string, TaskDispatch> dispatches{{"first-come", TaskDispatch::first_come},
+                                                       {"assignment", TaskDispatch::assignment}};
+  cmd->add_option("--dispatch", sim.dispatch, "first-come or assignment (every solver and PIBT)")
+      ->transform(CLI::CheckedTransformer(dispatches, CLI::ignore_case).description(""))
+      ->type_name("first-come|assignment")
+      ->default_str("first-come");
+  cmd->add_option("--dispatch-lookahead", sim.dispatch_lookahead, "assignment: open tasks beyond one per AGV asking")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--pibt-candidates", sim.traffic.pibt_candidates,
                   "PIBT's plan for the period as one more candidate route per AGV")
       ->capture_default_str();

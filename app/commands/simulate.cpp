@@ -105,6 +105,10 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--onward-past-pickup", flags->config.candidates.onward_past_pickup,
                   "deadlock-aware: a route that reaches its pick-up within the period goes on towards the drop-off")
       ->capture_default_str();
+  cmd->add_option("--onward-past-dropoff", flags->config.candidates.onward_past_dropoff,
+                  "deadlock-aware: a loaded AGV's next task is reserved for it, and a route that reaches the "
+                  "drop-off within the period goes on towards that task's pick-up")
+      ->capture_default_str();
   cmd->add_option("--evasion-routes", flags->config.candidates.evasion_routes,
                   "deadlock-aware: give blocked or stalled AGVs routes that step aside or back up")
       ->capture_default_str();
@@ -138,6 +142,17 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--deadlock-wait", flags->config.deadlock_wait,
                   "periods of waiting on a chain into a cycle or a parked AGV that count as a deadlock")
       ->capture_default_str()->check(whole_number(1, 1'000'000));
+  const std::map<std::string, TaskDispatch> dispatches{{"first-come", TaskDispatch::first_come},
+                                                       {"assignment", TaskDispatch::assignment}};
+  cmd->add_option("--dispatch", flags->config.dispatch,
+                  "first-come (a free AGV takes the next task) or assignment (free AGVs matched to the open tasks "
+                  "by least distance, ties to the longest-waiting task; control/task_assignment.hpp)")
+      ->transform(CLI::CheckedTransformer(dispatches, CLI::ignore_case).description(""))
+      ->type_name("first-come|assignment")
+      ->default_str("first-come");
+  cmd->add_option("--dispatch-lookahead", flags->config.dispatch_lookahead,
+                  "assignment: open tasks in the window beyond one per AGV asking")
+      ->capture_default_str()->check(whole_number(0, 10'000));
   cmd->add_option("--seed", flags->config.seed, "seed for start nodes, tasks and stochastic solvers (0 to 2^64 - 1)")
       ->capture_default_str()->check(seed_number());
   cmd->add_option("--speed", flags->config.speed_mps, "AGV speed (m/s, > 0 and at most 100); one 1 m arc per step")

@@ -23,7 +23,8 @@ const std::vector<int>& FleetSnapshot::preferred_path(int i) const {
 
 int FleetSnapshot::after_goal(int i) const {
   const AgvStatus& agv = agvs_[i];
-  return agv.next_goal >= 0 ? distances_->to_station(agv.goal, agv.next_goal) : 0;
+  if (agv.next_goal >= 0) return distances_->to_station(agv.goal, agv.next_goal);
+  return agv.after_dropoff >= 0 ? distances_->to_station(agv.goal, agv.after_dropoff) : 0;
 }
 
 }  // namespace agvroute

@@ -14,6 +14,7 @@ struct AgvStatus {
   int node = 0;          // node index
   int goal = -1;         // node index of the current goal (pick-up, then drop-off), -1 when idle
   int next_goal = -1;    // the drop-off while heading for the pick-up, else -1
+  int after_dropoff = -1;  // loaded, with its next task reserved: that task's pick-up, else -1
   bool loaded = false;   // between pick-up and drop-off
   int stall_periods = 0; // consecutive periods with a task and no move
   int broken_steps = 0;  // broken down: steps until it is repaired (0: working)
@@ -47,7 +48,8 @@ class FleetSnapshot {
   int preferred_next(int i) const { return next_[i]; }
   // Its whole path by preferred_next, its node included (computed on first use).
   const std::vector<int>& preferred_path(int i) const;
-  // Distance left once the goal is reached: pick-up -> drop-off while heading for the pick-up.
+  // Distance left once the goal is reached: pick-up -> drop-off while heading for the pick-up;
+  // drop-off -> the reserved next pick-up while loaded with a next task reserved.
   int after_goal(int i) const;
 
  private:

@@ -83,6 +83,7 @@ std::vector<AgvPlanState> PeriodController::plan_states(const FleetSnapshot& fle
     s.node = agv.node;
     s.goal = agv.goal;
     s.next_goal = agv.next_goal;
+    s.after_dropoff = agv.after_dropoff;
     s.after_goal = fleet.after_goal(i);
     s.stall_periods = agv.stall_periods;
     s.rank = decisions.rank[i];

@@ -68,7 +68,11 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
   SimulationResult result;
   result.config = config;
   result.node_ids = plant.id_table();
-  World world(plant, distances, config, result);
+  // Reserving a loaded AGV's next task serves the deadlock-aware problem's routes past the
+  // drop-off; the paper's problem and PIBT get their tasks on arrival, as before.
+  const bool reserve = config.candidates.onward_past_dropoff &&
+                       config.candidates.objective == Objective::deadlock_aware && controller.pursues_objective();
+  World world(plant, distances, config, result, reserve);
   controller.start(plant, distances, controller_setup(config));
   result.solver = controller.name();
   result.objective = controller.objective();

@@ -35,6 +35,8 @@ struct SimulationConfig {
   std::optional<std::vector<Task>> tasks;  // empty = an endless list drawn from the seed
   std::filesystem::path dump_problems;     // empty = do not dump
   int deadlock_wait = 5;  // periods on a chain into a cycle or a parked AGV that make a deadlock
+  TaskDispatch dispatch = TaskDispatch::first_come;  // control/tasks.hpp
+  int dispatch_lookahead = 4;  // assignment: open tasks in the window beyond one per AGV asking
 };
 
 struct DeadlockMark {

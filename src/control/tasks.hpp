@@ -22,6 +22,10 @@ struct Task {
 // node ids as in the plant (integers or strings); both must be stations.
 std::vector<Task> load_tasks(const std::filesystem::path& path, const Plant& plant);
 
+// How a free AGV gets its task: the next in the list (first come), or by a minimum-cost
+// assignment of the free AGVs to a window of open tasks (control/task_assignment.hpp).
+enum class TaskDispatch { first_come, assignment };
+
 // The shared task list: the given one, or an endless one drawn task by task from the seed.
 class TaskSource {
  public:
@@ -29,6 +33,7 @@ class TaskSource {
   std::optional<Task> next();
   // A task handed back (its AGV broke down before the pick-up): it is the next one handed out.
   void give_back(const Task& task) { returned_.push_back(task); }
+  bool has_returned() const { return !returned_.empty(); }
 
  private:
   std::vector<Task> returned_;

@@ -10,11 +10,13 @@
 namespace agvroute {
 
 World::World(const Plant& plant, const DistanceTable& distances, const SimulationConfig& config,
-             SimulationResult& result)
+             SimulationResult& result, bool reserve_next_tasks)
     : plant_(plant), distances_(distances), config_(config), result_(result),
       tasks_(plant, config.seed, config.tasks), deadlocks_(config.agvs),
       faults_(config.faults, plant, config.agvs, derive_seed(config.seed, seed_stream::faults), 1.0 / config.speed_mps) {
-  for (int start : choose_start_nodes(plant, config)) fleet_.push_back({start, std::nullopt, false, 0, {}, -1});
+  reserve_next_tasks_ = reserve_next_tasks;
+  if (config.dispatch == TaskDispatch::assignment) pool_.emplace(tasks_, config.dispatch_lookahead);
+  for (int start : choose_start_nodes(plant, config)) fleet_.push_back({start, std::nullopt, false, 0, {}, -1, 0, std::nullopt});
   result_.positions.push_back(numbers_now());
   arrive(0);
   if (config.faults.latency_steps > 0) history_.push_back(status(0));
@@ -31,6 +33,7 @@ std::vector<AgvStatus> World::status(int time) const {
     s.stall_periods = agv.stall_periods;
     s.broken_steps = faults_.broken_steps(static_cast<int>(i), time + 1);
     if (agv.task && !agv.loaded) s.next_goal = plant_.index_of(agv.task->dropoff);
+    if (agv.task && agv.loaded && agv.reserved) s.after_dropoff = plant_.index_of(agv.reserved->pickup);
   }
   return agvs;
 }
@@ -196,18 +199,23 @@ std::vector<int> World::numbers_now() const {
 }
 
 // After every step (and at t = 0): load at the pick-up, complete at the drop-off, then take the
-// next task at once (a broken-down AGV takes none).
+// next task at once, the reserved one if there is one (a broken-down AGV takes none); then the
+// reservations.
 void World::arrive(int t) {
+  std::vector<int> free;  // AGVs left for the assignment (TaskDispatch::assignment)
   for (int i = 0; i < size(); ++i) {
     AgvState& agv = fleet_[i];
     while (true) {
       if (!agv.task) {
         if (faults_.broken(i, t + 1)) break;
-        agv.task = tasks_.next();
-        agv.loaded = false;
-        if (!agv.task) break;
-        result_.tasks_used.push_back(*agv.task);
-        result_.events.push_back({t, i, "assigned", agv.task->id});
+        if (pool_ && !agv.reserved) {
+          free.push_back(i);
+          break;
+        }
+        const std::optional<Task> task = agv.reserved ? agv.reserved : tasks_.next();
+        agv.reserved.reset();
+        if (!task) break;
+        take(t, i, *task);
       }
       const int number = plant_.node(agv.node).id;
       if (!agv.loaded && number == agv.task->pickup) {
@@ -222,6 +230,68 @@ void World::arrive(int t) {
       }
       break;
     }
+  }
+  if (pool_) dispatch(t, free);
+  else if (reserve_next_tasks_) reserve(t);
+}
+
+void World::take(int t, int i, const Task& task) {
+  AgvState& agv = fleet_[i];
+  agv.task = task;
+  agv.loaded = false;
+  result_.tasks_used.push_back(task);
+  result_.events.push_back({t, i, "assigned", task.id});
+}
+
+// TaskDispatch::assignment: the free AGVs, and the loaded ones that may reserve, get their
+// tasks from one minimum-cost assignment over the open tasks (control/task_assignment.hpp).
+void World::dispatch(int t, const std::vector<int>& free) {
+  std::vector<int> who = free;
+  std::vector<TaskPool::Request> requests;
+  for (int i : free) requests.push_back({fleet_[i].node, 0});
+  if (reserve_next_tasks_) {
+    for (int i = 0; i < size(); ++i) {
+      AgvState& agv = fleet_[i];
+      const bool broken = faults_.broken(i, t + 1);
+      if (agv.reserved && broken) {
+        tasks_.give_back(*agv.reserved);
+        agv.reserved.reset();
+      }
+      if (agv.reserved || !agv.task || !agv.loaded || broken) continue;
+      const int dropoff = plant_.index_of(agv.task->dropoff);
+      who.push_back(i);
+      requests.push_back({dropoff, distances_.to_station(agv.node, dropoff)});
+    }
+  }
+  const std::vector<std::optional<Task>> given = pool_->assign(requests, t, plant_, distances_);
+  for (std::size_t r = 0; r < who.size(); ++r) {
+    if (!given[r]) continue;
+    const int i = who[r];
+    AgvState& agv = fleet_[i];
+    if (r >= free.size()) {
+      agv.reserved = given[r];
+      continue;
+    }
+    take(t, i, *given[r]);
+    if (plant_.node(agv.node).id == agv.task->pickup) {  // it stands on the pick-up (never the drop-off too)
+      agv.loaded = true;
+      result_.events.push_back({t, i, "picked_up", agv.task->id});
+    }
+  }
+}
+
+// After the hand-outs, so that an AGV without a task is served before a reservation: every
+// loaded AGV that can move reserves its next task; one that cannot (broken down) gives its
+// reservation back, so that it is the next task handed out (TaskSource::give_back).
+void World::reserve(int t) {
+  for (int i = 0; i < size(); ++i) {
+    AgvState& agv = fleet_[i];
+    const bool broken = faults_.broken(i, t + 1);
+    if (agv.reserved && (broken || !agv.task)) {
+      tasks_.give_back(*agv.reserved);
+      agv.reserved.reset();
+    }
+    if (!agv.reserved && agv.task && agv.loaded && !broken) agv.reserved = tasks_.next();
   }
 }
 

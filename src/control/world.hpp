@@ -11,13 +11,19 @@
 #include "control/deadlock.hpp"
 #include "control/faults.hpp"
 #include "control/simulator.hpp"
+#include "control/task_assignment.hpp"
 #include "control/tasks.hpp"
 
 namespace agvroute {
 
 class World {
  public:
-  World(const Plant& plant, const DistanceTable& distances, const SimulationConfig& config, SimulationResult& result);
+  // `reserve_next_tasks`: a loaded AGV that can move has its next task reserved from the task
+  // source (shown to the controller as AgvStatus::after_dropoff) and takes it on arrival at its
+  // drop-off. A reservation is not in the trace: the task is "assigned" when it is taken, and a
+  // reservation held by an AGV that breaks down goes back to the source at once.
+  World(const Plant& plant, const DistanceTable& distances, const SimulationConfig& config, SimulationResult& result,
+        bool reserve_next_tasks = false);
   int size() const { return static_cast<int>(fleet_.size()); }
 
   // The fleet as the controller sees it at `time`: as it was `latency_steps` earlier.
@@ -46,6 +52,7 @@ class World {
     std::vector<int> plan;  // planned path, from the node it was planned from
     int cursor = -1;        // its place on the plan, -1: off the plan (it waits)
     int unexplained_stall = 0;  // stalled periods no fault explains (FaultLog::max_stall_not_fault_bound)
+    std::optional<Task> reserved;  // its next task, while it carries the load of this one
   };
   std::vector<bool> fault_bound(const FleetSnapshot& now, const std::vector<int>& waits_for) const;
   std::vector<AgvStatus> status(int time) const;
@@ -55,12 +62,16 @@ class World {
   void manual_moves(int t, std::vector<bool>& jumped);
   void release_tasks(int t);
   void arrive(int t);
+  void reserve(int t);
+  void dispatch(int t, const std::vector<int>& free);
+  void take(int t, int i, const Task& task);
 
   const Plant& plant_;
   const DistanceTable& distances_;
   const SimulationConfig& config_;
   SimulationResult& result_;
   TaskSource tasks_;
+  std::optional<TaskPool> pool_;  // TaskDispatch::assignment
   DeadlockTracker deadlocks_;
   FaultModel faults_;
   std::vector<AgvState> fleet_;
@@ -68,6 +79,7 @@ class World {
   std::vector<bool> moved_;
   long moved_steps_ = 0;
   int now_ = 0;
+  bool reserve_next_tasks_ = false;
 };
 
 }  // namespace agvroute

@@ -171,6 +171,13 @@ bool contains(const std::vector<int>& values, int value) {
   return std::find(values.begin(), values.end(), value) != values.end();
 }
 
+// Where a goal route goes on once it reaches the goal (deadlock-aware objective): the drop-off
+// past a pick-up, the reserved next pick-up past a drop-off; -1: it stops there.
+int onward_goal(const AgvPlanState& agv, const CandidateOptions& options) {
+  if (agv.next_goal >= 0) return options.onward_past_pickup ? agv.next_goal : -1;
+  return options.onward_past_dropoff ? agv.after_dropoff : -1;
+}
+
 // One AGV's candidate routes under construction: distinct prefixes of the paths offered,
 // stay put first, each cut before a closed arc and never ending on a no-stop node. A group
 // holds a few dozen short prefixes at most: a linear scan finds repeats.
@@ -220,10 +227,12 @@ void add_goal_routes(const Plant& plant, const DistanceTable& distances, const A
         guided_shortest_path(plant, distances, agv.node, agv.goal, extra, options.horizon + 1).nodes;
     if (path.size() < 2) break;
     // A pick-up reached before the period ends: the route goes on towards the drop-off, as the
-    // AGV will, instead of standing out the period's last steps (deadlock-aware objective).
-    if (aware && options.onward_past_pickup && agv.next_goal >= 0 && static_cast<int>(path.size()) <= options.horizon) {
+    // AGV will, instead of standing out the period's last steps; likewise a drop-off towards the
+    // reserved next pick-up (deadlock-aware objective).
+    if (const int onward_to = aware ? onward_goal(agv, options) : -1;
+        onward_to >= 0 && static_cast<int>(path.size()) <= options.horizon) {
       const std::vector<int> onward =
-          guided_shortest_path(plant, distances, agv.goal, agv.next_goal, extra, options.horizon + 1).nodes;
+          guided_shortest_path(plant, distances, agv.goal, onward_to, extra, options.horizon + 1).nodes;
       if (onward.size() >= 2) path.insert(path.end(), onward.begin() + 1, onward.end());
       if (static_cast<int>(path.size()) > options.horizon + 1) path.resize(options.horizon + 1);
     }
@@ -255,9 +264,11 @@ std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable
   auto remaining = [&](const std::vector<int>& route) -> double {
     if (agv.goal < 0) return 0;
     const long d = restricted ? constrained[next_end++] : 0;
-    // Past the pick-up (deadlock-aware routes go on to the drop-off): what is left is the way to the drop-off.
-    if (agv.next_goal >= 0 && route.size() >= 3 && std::find(route.begin() + 1, route.end() - 1, agv.goal) != route.end() - 1)
-      return distances.to_station(route.back(), agv.next_goal);
+    // Past the goal (deadlock-aware routes go on to the drop-off, or to the reserved next
+    // pick-up): what is left is the way there.
+    const int onward_to = agv.next_goal >= 0 ? agv.next_goal : agv.after_dropoff;
+    if (onward_to >= 0 && route.size() >= 3 && std::find(route.begin() + 1, route.end() - 1, agv.goal) != route.end() - 1)
+      return distances.to_station(route.back(), onward_to);
     if (!restricted) return distances.to_station(route.back(), agv.goal) + agv.after_goal;
     return (d < 0 ? DistanceTable::kUnreachable : d) + agv.after_goal;
   };

@@ -15,9 +15,10 @@
 // Objective::paper is exactly the paper's problem (Haba et al. 2022, eq. 3): cost = d*.
 // Objective::deadlock_aware (the default, docs/deadlocks.md) adds what the paper lacks on
 // two-way roads, all inside the problem so that every solver sees it. On a plant without
-// two-way roads it builds the paper's problem but for two things: idle AGVs pay to wander, and
-// a route that reaches its pick-up within the period goes on towards the drop-off (priced by
-// what is left to the drop-off) instead of standing out the period's last steps:
+// two-way roads it builds the paper's problem but for three things: idle AGVs pay to wander, a
+// route that reaches its pick-up within the period goes on towards the drop-off (priced by
+// what is left to the drop-off) instead of standing out the period's last steps, and likewise
+// a route that reaches its drop-off goes on towards the reserved next pick-up:
 //   - route restrictions (routing/route_restrictions.hpp), set by the controller's traffic
 //     policies: routes never take a closed arc, and d* is measured with the closed arcs
 //     priced in, so an AGV whose way back is closed goes on and round; routes never end on a
@@ -45,6 +46,7 @@ struct AgvPlanState {
   int goal = -1;        // node index of the current goal, or -1 when idle
   int after_goal = 0;   // distance still to go once the goal is reached (pick-up -> drop-off)
   int next_goal = -1;   // node index of the drop-off while heading for the pick-up, else -1
+  int after_dropoff = -1;  // loaded with its next task reserved: that task's pick-up (index), else -1
   // Read only by Objective::deadlock_aware:
   int stall_periods = 0;  // consecutive periods with a task and no move
   double rank = 0;        // priority in [0, 1), higher yields less
@@ -66,6 +68,9 @@ struct CandidateOptions {
   // Parts of Objective::deadlock_aware (each can be switched off to measure it).
   bool evasion_routes = true;
   bool onward_past_pickup = true;  // a goal route that reaches the pick-up goes on towards the drop-off
+  // A loaded AGV's next task is reserved for it (the world does that, control/world.hpp) and a
+  // goal route that reaches the drop-off goes on towards that task's pick-up.
+  bool onward_past_dropoff = true;
   double aging = 0;         // weight added per stalled period
   int aging_cap = 8;        // stalled periods counted at most
   double priority = 0;      // weight spread of the priority order

@@ -194,12 +194,14 @@ TEST(DeadlockAware, OnAOneWayPlantTheDeadlockAwareProblemIsThePapers) {
   const SimulationResult paper = simulate(Plant::default_plant(), *exact, config);
   config.candidates.objective = Objective::deadlock_aware;
   config.candidates.onward_past_pickup = false;
+  config.candidates.onward_past_dropoff = false;
   config.traffic.pibt_candidates = false;
   const SimulationResult aware = simulate(Plant::default_plant(), *exact, config);
   EXPECT_EQ(paper.positions, aware.positions);
   EXPECT_GT(paper.completed_tasks, 0);
-  // Routes that go on past a pick-up (and PIBT's plan among the candidates, off here) are the
-  // differences; over 200 periods the onward routes complete more (310 against 294 tasks, seed 1).
+  // Routes that go on past a pick-up or a drop-off (and PIBT's plan among the candidates, off
+  // here) are the differences; over 200 periods the onward routes past the pick-up complete more
+  // (310 against 294 tasks, seed 1; both compared without those past the drop-off).
   config.candidates.onward_past_pickup = true;
   const SimulationResult onward = simulate(Plant::default_plant(), *exact, config);
   EXPECT_NE(paper.positions, onward.positions);

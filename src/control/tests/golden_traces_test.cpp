@@ -5,7 +5,8 @@
 // sa-onehot on the two-way plants), and where the exact solver's presolve of dominated routes
 // made CBC pick another of several equally good plans (exact on all three plants), where the
 // tight QUBO penalties changed sa-onehot's reads, and where deadlock-aware routes began to go on
-// past a pick-up (greedy, exact and sa-onehot on all three plants); a change of any AGV's position, task or event
+// past a pick-up, and again past a drop-off with the next task reserved (greedy, exact and
+// sa-onehot on all three plants, both times); a change of any AGV's position, task or event
 // in any step changes them. When a change of behaviour is intended, rerun with
 // AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and say why in the commit.
 #include <cstdint>
@@ -67,17 +68,17 @@ TEST_P(GoldenTraces, StepForStepAsRecorded) {
 
 INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
                          ::testing::Values(
-                             Golden{"default", "greedy", 0xcc96e27e317a59cbull}  /* 295 tasks */,
-                             Golden{"default", "exact", 0x4be32b60762dda25ull}  /* 307 tasks */,
-                             Golden{"default", "sa-onehot", 0xcf4ec9d4c7bf7df8ull}  /* 309 tasks */,
+                             Golden{"default", "greedy", 0xd17e426a454849efull}  /* 302 tasks */,
+                             Golden{"default", "exact", 0x48846ffc9c6d43aeull}  /* 308 tasks */,
+                             Golden{"default", "sa-onehot", 0x68bd423c1ff57d58ull}  /* 303 tasks */,
                              Golden{"default", "pibt", 0x450141ea150cd9d4ull}  /* 311 tasks */,
-                             Golden{"warehouse-two-way", "greedy", 0xe0c322b1d111d634ull}  /* 178 tasks */,
-                             Golden{"warehouse-two-way", "exact", 0x40a6af1e47280326ull}  /* 197 tasks */,
-                             Golden{"warehouse-two-way", "sa-onehot", 0xe58734e17fde89daull}  /* 199 tasks */,
+                             Golden{"warehouse-two-way", "greedy", 0x4faf555f6328cf5cull}  /* 196 tasks */,
+                             Golden{"warehouse-two-way", "exact", 0x6387341a635a8720ull}  /* 206 tasks */,
+                             Golden{"warehouse-two-way", "sa-onehot", 0x22763f076c6a840aull}  /* 216 tasks */,
                              Golden{"warehouse-two-way", "pibt", 0x051e6c7f5c5cc8b7ull}  /* 19 tasks */,
-                             Golden{"mixed", "greedy", 0xaf898ed927338044ull}  /* 177 tasks */,
-                             Golden{"mixed", "exact", 0xcf943fd394351e44ull}  /* 168 tasks */,
-                             Golden{"mixed", "sa-onehot", 0xf6428df346104391ull}  /* 167 tasks */,
+                             Golden{"mixed", "greedy", 0x74495e320456134cull}  /* 177 tasks */,
+                             Golden{"mixed", "exact", 0xe413d36c9bcb4f35ull}  /* 188 tasks */,
+                             Golden{"mixed", "sa-onehot", 0xef9aa9c9aa8bda84ull}  /* 161 tasks */,
                              Golden{"mixed", "pibt", 0xe10543bd3f00f3a6ull}  /* 2 tasks */),
                          [](const auto& info) {
                            std::string name = std::string(info.param.plant) + "_" + info.param.solver;

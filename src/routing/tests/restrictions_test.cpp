@@ -165,6 +165,32 @@ TEST(GoalRoutes, GoOnPastAPickUpTowardsTheDropOff) {
   EXPECT_NE(route_to(plain.routes[0], {7, 8}), nullptr);
 }
 
+// A drop-off reached before the period ends, the next task reserved: the goal route goes on
+// towards that task's pick-up, priced by what is left to it; not with onward_past_dropoff off,
+// nor under the paper's objective.
+TEST(GoalRoutes, GoOnPastADropOffTowardsTheReservedPickUp) {
+  const Plant plant = testkit::corridor_with_pocket();
+  const DistanceTable distances(plant);
+  AgvPlanState agv = at(plant, 7, 8);  // loaded: no next_goal
+  agv.after_dropoff = plant.index_of(0);
+  agv.after_goal = 8;
+  const RoutingProblem aware = build_problem(plant, distances, {agv}, CandidateOptions{});
+  const CandidateRoute* onward = route_to(aware.routes[0], {7, 8, 7, 6});
+  ASSERT_NE(onward, nullptr);
+  EXPECT_EQ(onward->cost, 6);  // from 6 to the next pick-up at 0
+  const CandidateRoute* stop = route_to(aware.routes[0], {7, 8});
+  ASSERT_NE(stop, nullptr);
+  EXPECT_EQ(stop->cost, 8);
+  CandidateOptions off;
+  off.onward_past_dropoff = false;
+  const RoutingProblem stops = build_problem(plant, distances, {agv}, off);
+  EXPECT_EQ(route_to(stops.routes[0], {7, 8, 7, 6}), nullptr);
+  EXPECT_NE(route_to(stops.routes[0], {7, 8}), nullptr);
+  CandidateOptions paper;
+  paper.objective = Objective::paper;
+  EXPECT_EQ(route_to(build_problem(plant, distances, {agv}, paper).routes[0], {7, 8, 7, 6}), nullptr);
+}
+
 // A suggested path (control/pibt_suggestion.hpp) joins the candidates, waits included: a wait
 // claims the node only, a move its node and segment. (Dropping the suggestion fails this test.)
 TEST(SuggestedPath, IsOfferedWithItsWaits) {

@@ -1,0 +1,130 @@
+// Routes past the drop-off (CandidateOptions::onward_past_dropoff, control/world.hpp): a loaded
+// AGV has its next task reserved and goes on towards its pick-up in the period it drops off,
+// instead of standing out the period at the drop-off. Each test fails when the part is off.
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "control/checker.hpp"
+#include "control/simulator.hpp"
+#include "plant/plant.hpp"
+
+namespace agvroute {
+namespace {
+
+SimulationConfig config_with(bool onward_past_dropoff, int iterations) {
+  SimulationConfig config;
+  config.iterations = iterations;
+  config.candidates.onward_past_dropoff = onward_past_dropoff;
+  return config;
+}
+
+// Completions before a period's last step, and those among them after which the AGV moved on
+// in the next step of the same period.
+std::pair<int, int> mid_period_completions(const SimulationResult& result) {
+  const int horizon = result.config.candidates.horizon;
+  int mid = 0, moved_on = 0;
+  for (const Event& e : result.events) {
+    if (e.type != "completed" || e.t % horizon == 0 || e.t + 1 >= static_cast<int>(result.positions.size())) continue;
+    ++mid;
+    moved_on += result.positions[e.t + 1][e.agv] != result.positions[e.t][e.agv];
+  }
+  return {mid, moved_on};
+}
+
+void expect_replays_clean(const Plant& plant, const SimulationResult& result, const std::string& label) {
+  EXPECT_EQ(result.collisions, 0) << label;
+  const ReplayReport replay = replay_trace(plant, nlohmann::json::parse(trace_json(result).dump()));
+  EXPECT_TRUE(replay.errors.empty()) << label << ": " << (replay.errors.empty() ? "" : replay.errors.front());
+  EXPECT_EQ(replay.collisions, 0) << label;
+  EXPECT_EQ(replay.completed_tasks, result.completed_tasks) << label;
+}
+
+// On the default plant, exact: with the reservation an AGV that drops off mid-period drives on
+// in the next step in most cases; without it, never (its routes end at the drop-off).
+TEST(NextTaskReservation, AnAgvThatDropsOffMidPeriodDrivesOn) {
+  const Plant plant = Plant::default_plant();
+  auto exact = make_controller("exact", {});
+  const SimulationResult on = simulate(plant, *exact, config_with(true, 100));
+  const SimulationResult off = simulate(plant, *exact, config_with(false, 100));
+  const auto [mid_on, moved_on] = mid_period_completions(on);
+  const auto [mid_off, moved_off] = mid_period_completions(off);
+  ASSERT_GT(mid_on, 20);
+  ASSERT_GT(mid_off, 20);
+  EXPECT_EQ(moved_off, 0);
+  EXPECT_GT(moved_on, mid_on / 2);
+  EXPECT_GT(on.completed_tasks, off.completed_tasks);
+  expect_replays_clean(plant, on, "on");
+  expect_replays_clean(plant, off, "off");
+}
+
+// The paper's problem and PIBT take their tasks on arrival whatever the flag says: same runs.
+TEST(NextTaskReservation, ThePapersObjectiveAndPibtAreUnchanged) {
+  const Plant plant = Plant::default_plant();
+  for (const char* name : {"exact", "pibt"}) {
+    auto controller = make_controller(name, {});
+    SimulationConfig on = config_with(true, 60), off = config_with(false, 60);
+    if (std::string(name) == "exact") on.candidates.objective = off.candidates.objective = Objective::paper;
+    EXPECT_EQ(trace_json(simulate(plant, *controller, on)).dump(), trace_json(simulate(plant, *controller, off)).dump())
+        << name;
+  }
+}
+
+// A file task list is done in full, each task once, also when an AGV holding a reservation
+// breaks down: its reservation goes back to the list and another AGV takes it.
+TEST(NextTaskReservation, AReservationOfABrokenDownAgvIsNotLost) {
+  const Plant plant = Plant::default_plant();
+  auto greedy = make_controller("greedy", {});
+  SimulationConfig config = config_with(true, 200);
+  config.agvs = 8;
+  std::vector<Task> tasks;
+  const auto& stations = plant.stations();
+  for (int k = 0; k < 40; ++k)
+    tasks.push_back({k, plant.node(stations[(3 * k) % stations.size()]).id,
+                     plant.node(stations[(3 * k + 1 + k % 5) % stations.size()]).id});
+  config.tasks = tasks;
+  // Find an AGV that picks up a task with the reservations on, and break it down right after.
+  const SimulationResult clean = simulate(plant, *greedy, config);
+  ASSERT_EQ(clean.completed_tasks, 40);
+  const auto pickup = std::find_if(clean.events.begin(), clean.events.end(), [](const Event& e) {
+    return e.type == "picked_up" && e.t > 0;
+  });
+  ASSERT_NE(pickup, clean.events.end());
+  config.faults.scheduled_breakdowns.push_back({pickup->t + 2, pickup->agv, 150});
+  const SimulationResult broken = simulate(plant, *greedy, config);
+  expect_replays_clean(plant, broken, "broken down");
+  std::map<int, int> completed;
+  for (const Event& e : broken.events)
+    if (e.type == "completed") ++completed[e.task];
+  EXPECT_EQ(static_cast<int>(completed.size()), 40);
+  for (const auto& [task, times] : completed) EXPECT_EQ(times, 1) << "task " << task;
+  // The AGV was reserved a task before it broke down, and that task went to another AGV.
+  const auto assigned_to = [&](const SimulationResult& r, int task) {
+    for (const Event& e : r.events)
+      if (e.type == "assigned" && e.task == task) return e.agv;
+    return -1;
+  };
+  bool moved_elsewhere = false;
+  for (const Event& e : clean.events)
+    if (e.type == "assigned" && e.agv == pickup->agv && e.t > pickup->t) {
+      moved_elsewhere = assigned_to(broken, e.task) != pickup->agv;
+      break;
+    }
+  EXPECT_TRUE(moved_elsewhere);
+}
+
+// The repo's two-way plants and the seeded endless task list: every run replays clean.
+TEST(NextTaskReservation, TracesOnTheTwoWayPlantsReplayClean) {
+  for (const char* file : {"warehouse-two-way.json", "mixed.json"}) {
+    const Plant plant = Plant::load(std::filesystem::path(AGVROUTE_SOURCE_DIR) / "plants" / file);
+    for (const char* name : {"greedy", "exact", "sa-onehot"}) {
+      auto controller = make_controller(name, {});
+      expect_replays_clean(plant, simulate(plant, *controller, config_with(true, 80)), std::string(file) + " " + name);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace agvroute
