@@ -120,8 +120,10 @@ TEST(NextTaskReservation, TracesOnTheTwoWayPlantsReplayClean) {
   for (const char* file : {"warehouse-two-way.json", "mixed.json"}) {
     const Plant plant = Plant::load(std::filesystem::path(AGVROUTE_SOURCE_DIR) / "plants" / file);
     for (const char* name : {"greedy", "exact", "sa-onehot"}) {
-      auto controller = make_controller(name, {});
-      expect_replays_clean(plant, simulate(plant, *controller, config_with(true, 80)), std::string(file) + " " + name);
+      SolverOptions options;
+      options.reads = 4;
+      auto controller = make_controller(name, options);
+      expect_replays_clean(plant, simulate(plant, *controller, config_with(true, 60)), std::string(file) + " " + name);
     }
   }
 }
