@@ -31,6 +31,9 @@ void add_bench_faults_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--agvs-down", flags->config.agvs_down, "mean numbers of AGVs down at once (breakdown rates)")
       ->delimiter(',')->capture_default_str()->check(CLI::Range(0.0, 10000.0));
+  cmd->add_option("--one-down-periods", flags->config.one_down_periods,
+                  "periods one AGV stays broken down in the one-breakdown runs (0: none)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--csv", flags->config.csv, "also write one CSV line per run here");
   add_solver_options(*cmd, flags->config.solver_options);
   cmd->callback([flags] {

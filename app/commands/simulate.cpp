@@ -127,6 +127,10 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--rescue-hold", flags->config.traffic.rescue_hold,
                   "deadlock-aware: periods a rescued AGV stays led by PIBT")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--fault-traps", flags->config.traffic.fault_traps,
+                  "keep AGVs out of the nodes a broken-down AGV or a blocked resource cuts off from the rest of the "
+                  "plant, unless their goal is there (docs/faults.md)")
+      ->capture_default_str();
   cmd->add_option("--pibt-candidates", flags->config.traffic.pibt_candidates,
                   "deadlock-aware: PIBT's plan for the period as one more candidate route per AGV")
       ->capture_default_str();

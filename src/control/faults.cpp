@@ -220,7 +220,8 @@ nlohmann::json faults_json(const FaultConfig& f, const FaultLog& log, const Plan
           {"interlock_holds", log.holds.size()},
           {"manual_moves", {{"asked", log.manual_moves.size()}, {"done", moves_done}}},
           {"released_tasks", log.released_tasks},
-          {"max_stall_periods_not_fault_bound", log.max_stall_not_fault_bound}};
+          {"max_stall_periods_not_fault_bound", log.max_stall_not_fault_bound},
+          {"max_stall_periods_not_next_to_fault", log.max_stall_not_next_to_fault}};
 }
 
 nlohmann::json fault_trace_json(const FaultConfig& f, const FaultLog& log, const Plant& plant) {

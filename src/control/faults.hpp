@@ -97,10 +97,15 @@ struct FaultLog {
   std::vector<Breakdown> breakdowns;
   std::vector<Move> manual_moves;
   int released_tasks = 0;
-  // The longest stall of an AGV whose waiting no fault explains directly: it is not broken down,
-  // and it does not wait right behind a broken-down AGV or a blocked node (its preferred next node
-  // is neither). AGVs queued further back count: a fault that jams the fleet shows here.
+  // The longest stall of an AGV whose waiting no fault explains (docs/faults.md, "Measurements"):
+  // it is not broken down, every way from its node to its goal is open (avoids broken-down AGVs'
+  // nodes, blocked nodes and blocked segments), and it is not queued in a single lane behind an
+  // AGV that is fault-bound in this sense. A controller that fails to route round shows here.
   int max_stall_not_fault_bound = 0;
+  // The earlier, looser measure: not broken down and not waiting right behind a broken-down AGV
+  // or a blocked node (its preferred next node is neither); an AGV with a way round counts as
+  // bound, one queued further back does not.
+  int max_stall_not_next_to_fault = 0;
 };
 
 // The faults of one run, drawn step by step from the seed: the same for a seed whatever the

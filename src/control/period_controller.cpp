@@ -39,7 +39,7 @@ void PeriodController::start(const Plant& plant, const DistanceTable& distances,
   rescue_.reset();
   suggestion_.reset();
   if (setup.candidates.objective != Objective::deadlock_aware) return;
-  policies_.push_back(std::make_unique<FaultObstacles>());  // nothing to do on a fault-free floor
+  policies_.push_back(std::make_unique<FaultObstacles>(setup.traffic.fault_traps));  // nothing to do on a fault-free floor
   const TrafficPolicyOptions& traffic = setup.traffic;
   if (traffic.rescue_after > 0) rescue_.emplace().start(plant, distances, setup);
   if (traffic.pibt_candidates) suggestion_.emplace().start(plant, distances, setup);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <numeric>
 
+#include "control/fault_traps.hpp"
 #include "control/seed_streams.hpp"
 #include "util/rng.hpp"
 
@@ -25,6 +26,7 @@ void PibtController::start(const Plant& plant, const DistanceTable& distances, c
   tie_breaker_.clear();
   Rng rng(derive_seed(seed_, kAgentTies));
   for (int i = 0; i < setup.agvs; ++i) tie_breaker_.push_back(rng.uniform());
+  keep_out_of_traps_ = setup.traffic.fault_traps;
 }
 
 void PibtController::observe_faults(const FleetSnapshot& fleet) {
@@ -36,6 +38,28 @@ void PibtController::observe_faults(const FleetSnapshot& fleet) {
     if (b.node >= 0) blocked_node_[b.node] = true;
     if (b.segment >= 0) blocked_segment_[b.segment] = true;
   }
+  trapped_.clear();
+  frozen_at_.clear();
+  for (int i = 0; i < fleet.size(); ++i)
+    if (frozen_[i]) frozen_at_.push_back(fleet.agv(i).node);
+  if (keep_out_of_traps_) trapped_ = fault_traps(fleet).trapped;
+}
+
+bool PibtController::reachable_past_faults(int from, int goal) const {
+  std::vector<bool> seen(plant_->num_nodes(), false);
+  std::vector<int> todo{from};
+  seen[from] = true;
+  auto closed = [&](int v) { return trapped_[v] || blocked_node_[v] || std::find(frozen_at_.begin(), frozen_at_.end(), v) != frozen_at_.end(); };
+  while (!todo.empty() && !seen[goal]) {
+    const int v = todo.back();
+    todo.pop_back();
+    for (int a : plant_->out_arcs(v))
+      if (const int w = plant_->arc(a).to; !seen[w] && !closed(w) && !blocked_segment_[plant_->arc(a).segment]) {
+        seen[w] = true;
+        todo.push_back(w);
+      }
+  }
+  return seen[goal];
 }
 
 PlannedMoves PibtController::plan(const FleetSnapshot& fleet) {
@@ -45,9 +69,22 @@ PlannedMoves PibtController::plan(const FleetSnapshot& fleet) {
     goals[i] = fleet.agv(i).goal;
   }
   observe_faults(fleet);
+  // An agent that cannot reach its goal while the faults last (it lies in a trap or behind a
+  // broken-down AGV) behaves as one without a task: it stays unless pushed, so it does not queue
+  // up towards the obstacle and plug the roads of the others, and it comes last in priority, so
+  // whoever can reach its goal pushes it out of the way.
+  std::vector<double> demoted(fleet.size(), 0);
+  bool any_demoted = false;
+  if (!trapped_.empty())
+    for (int i = 0; i < fleet.size(); ++i)
+      if (goals[i] >= 0 && !frozen_[i] && !trapped_[at[i]] && !reachable_past_faults(at[i], goals[i])) {
+        goals[i] = -1;
+        demoted[i] = -1e9;
+        any_demoted = true;
+      }
   PlannedMoves moves;
   const auto started = std::chrono::steady_clock::now();
-  const std::vector<int> next = step(at, goals);
+  const std::vector<int> next = step(at, goals, {nullptr, any_demoted ? &demoted : nullptr});
   moves.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   for (int v : next) moves.nodes.push_back({v});
   return moves;
@@ -111,6 +148,8 @@ bool PibtController::plan_agent(int agent, int pusher) {
         (blocked_node_[v] || blocked_segment_[plant_->arc(plant_->arc_between(here, v)).segment]))
       continue;
     if (pusher >= 0 && v == (*at_)[pusher]) continue;  // would swap with the pusher
+    // Never into a node the faults cut off from the rest of the plant (control/fault_traps.hpp).
+    if (!trapped_.empty() && trapped_[v] && !trapped_[here]) continue;
     taken_next_[v] = agent;
     next_[agent] = v;
     const int standing = standing_now_[v];

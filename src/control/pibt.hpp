@@ -68,6 +68,12 @@ class PibtController final : public Controller {
   // Faults (control/faults.hpp): broken-down agents stay and cannot be pushed; blocked nodes
   // and segments are not entered.
   std::vector<bool> frozen_, blocked_node_, blocked_segment_;
+  // Nodes the faults cut off from the rest of the plant (control/fault_traps.hpp); entered only
+  // by an agent whose goal is there (TrafficPolicyOptions::fault_traps).
+  bool keep_out_of_traps_ = true;
+  std::vector<bool> trapped_;
+  std::vector<int> frozen_at_;
+  bool reachable_past_faults(int from, int goal) const;
   std::vector<std::uint64_t> node_tie_;
 };
 

@@ -29,6 +29,10 @@ struct TrafficPolicyOptions {
   // PIBT's plan for the period as one more candidate route per AGV (control/pibt_suggestion.hpp).
   // Off by default: with it on, the brute-force progress test finds a long stall (docs/deadlocks.md).
   bool pibt_candidates = false;
+  // Faults: keep AGVs out of the nodes a broken-down AGV or a blocked resource cuts off from the
+  // rest of the plant, even those whose goal is there (control/fault_traps.hpp). Acts only while a
+  // fault is active. Also obeyed by PIBT (the pibt solver and the jam rescue).
+  bool fault_traps = true;
 };
 
 struct TrafficDecisions {

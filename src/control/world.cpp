@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "control/checker.hpp"
+#include "control/fault_traps.hpp"
 #include "control/interlock.hpp"
 #include "control/seed_streams.hpp"
 #include "util/rng.hpp"
@@ -147,11 +148,15 @@ void World::end_period(int period, const std::vector<int>& goals) {
   for (int i = 0; i < size(); ++i) goals_now[i] = now.agv(i).goal;
   const std::vector<int> waits_for = wait_for_graph(now, moved_);
   if (config_.faults.any()) {
-    const std::vector<bool> bound = fault_bound(now, waits_for);
+    const std::vector<bool> bound = fault_bound(now, waits_for), near = next_to_fault(now, waits_for);
     for (int i = 0; i < size(); ++i) {
       AgvState& agv = fleet_[i];
-      agv.unexplained_stall = fleet_[i].stall_periods > 0 && !bound[i] ? agv.unexplained_stall + 1 : 0;
+      const bool stalled = fleet_[i].stall_periods > 0;
+      agv.unexplained_stall = stalled && !bound[i] ? agv.unexplained_stall + 1 : 0;
+      agv.stall_not_next_to_fault = stalled && !near[i] ? agv.stall_not_next_to_fault + 1 : 0;
       result_.faults.max_stall_not_fault_bound = std::max(result_.faults.max_stall_not_fault_bound, agv.unexplained_stall);
+      result_.faults.max_stall_not_next_to_fault =
+          std::max(result_.faults.max_stall_not_next_to_fault, agv.stall_not_next_to_fault);
     }
   }
   std::vector<int> involved =
@@ -160,8 +165,8 @@ void World::end_period(int period, const std::vector<int>& goals) {
 }
 
 // Broken down (in the last period), or waiting right behind a broken-down AGV or a blocked node:
-// its preferred next node is one of those.
-std::vector<bool> World::fault_bound(const FleetSnapshot& now, const std::vector<int>& waits_for) const {
+// its preferred next node is one of those (the earlier, looser measure).
+std::vector<bool> World::next_to_fault(const FleetSnapshot& now, const std::vector<int>& waits_for) const {
   const int n = size();
   std::vector<bool> blocked_node(plant_.num_nodes(), false);
   for (const BlockedResource& b : now.blocked())
@@ -172,6 +177,66 @@ std::vector<bool> World::fault_bound(const FleetSnapshot& now, const std::vector
   for (int i = 0; i < n; ++i) {
     const int next = now.preferred_next(i);
     bound[i] = broken(i) || (next >= 0 && blocked_node[next]) || (waits_for[i] >= 0 && broken(waits_for[i]));
+  }
+  return bound;
+}
+
+// Whether AGV i's stall is explained by the faults (FaultLog::max_stall_not_fault_bound): it was
+// broken down in the last period; or no way from its node to its goal avoids the obstacles (the
+// nodes of AGVs broken down in the last period, blocked nodes, blocked segments), or its goal lies
+// in a trap of the obstacles broken down now (control/fault_traps.hpp); or it waits for
+// a fault-bound AGV ahead and has no other road out of its node (a single lane: every out-arc
+// leads onto that AGV's node or into an obstacle). The last rule is applied until nothing changes.
+std::vector<bool> World::fault_bound(const FleetSnapshot& now, const std::vector<int>& waits_for) const {
+  const int n = size();
+  std::vector<bool> obstacle(plant_.num_nodes(), false), segment_shut(plant_.num_segments(), false);
+  for (const BlockedResource& b : now.blocked()) {
+    if (b.node >= 0) obstacle[b.node] = true;
+    if (b.segment >= 0) segment_shut[b.segment] = true;
+  }
+  const int horizon = config_.candidates.horizon;
+  auto broken = [&](int k) { return faults_.broken_steps(k, now_) > 0 || faults_.broken(k, now_ - horizon + 1); };
+  std::vector<bool> bound(n, false);
+  for (int i = 0; i < n; ++i)
+    if (broken(i)) bound[i] = obstacle[fleet_[i].node] = true;
+  // Cut off: the goal is out of reach without passing an obstacle, or it lies in a trap
+  // (control/fault_traps.hpp: reaching it means staying there until the obstacle clears).
+  const FaultTraps traps = fault_traps(now);
+  std::vector<bool> seen(plant_.num_nodes());
+  for (int i = 0; i < n; ++i) {
+    const int goal = now.agv(i).goal;
+    if (bound[i] || goal < 0 || goal == fleet_[i].node) continue;
+    if (traps.any() && traps.trapped[goal] && !traps.trapped[fleet_[i].node]) {
+      bound[i] = true;
+      continue;
+    }
+    std::fill(seen.begin(), seen.end(), false);
+    std::vector<int> stack{fleet_[i].node};
+    seen[fleet_[i].node] = true;
+    while (!stack.empty() && !seen[goal]) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (int a : plant_.out_arcs(v))
+        if (const int w = plant_.arc(a).to; !seen[w] && !obstacle[w] && !segment_shut[plant_.arc(a).segment]) {
+          seen[w] = true;
+          stack.push_back(w);
+        }
+    }
+    bound[i] = !seen[goal];
+  }
+  // Queued in a single lane behind a fault-bound AGV.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 0; i < n; ++i) {
+      const int j = waits_for[i];
+      if (bound[i] || j < 0 || !bound[j]) continue;
+      const bool single_lane = std::all_of(plant_.out_arcs(fleet_[i].node).begin(), plant_.out_arcs(fleet_[i].node).end(),
+                                           [&](int a) {
+                                             const int w = plant_.arc(a).to;
+                                             return w == fleet_[j].node || obstacle[w] || segment_shut[plant_.arc(a).segment];
+                                           });
+      if (single_lane) bound[i] = changed = true;
+    }
   }
   return bound;
 }

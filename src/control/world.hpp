@@ -46,8 +46,10 @@ class World {
     std::vector<int> plan;  // planned path, from the node it was planned from
     int cursor = -1;        // its place on the plan, -1: off the plan (it waits)
     int unexplained_stall = 0;  // stalled periods no fault explains (FaultLog::max_stall_not_fault_bound)
+    int stall_not_next_to_fault = 0;  // FaultLog::max_stall_not_next_to_fault
   };
   std::vector<bool> fault_bound(const FleetSnapshot& now, const std::vector<int>& waits_for) const;
+  std::vector<bool> next_to_fault(const FleetSnapshot& now, const std::vector<int>& waits_for) const;
   std::vector<AgvStatus> status(int time) const;
   int goal_of(const AgvState& agv) const;
   std::vector<int> numbers_now() const;

@@ -64,13 +64,17 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out);
 
 // How each controller degrades under faults (control/faults.hpp): per plant and controller, a
 // fault-free run, runs at each per-step delay probability and runs at breakdown rates chosen so
-// that on average `agvs_down` AGVs are down at once. Writes a markdown table to `out` and, if
+// that on average `agvs_down` AGVs are down at once, and runs with one AGV broken down for
+// `one_down_periods` periods (each of `one_down` (step, AGV) cases; the issue's "rest of the fleet
+// keeps moving" figure, docs/faults.md). Writes a markdown table to `out` and, if
 // `csv` is not empty, one CSV line per run.
 struct FaultsBenchConfig {
   std::vector<std::pair<std::string, Plant>> plants;
   std::vector<std::string> controllers = {"greedy", "exact", "sa-onehot", "sqa-reverse", "pibt"};
   std::vector<double> delay_probs = {0.01, 0.05, 0.10, 0.20};
   std::vector<double> agvs_down = {1, 3};
+  std::vector<std::pair<int, int>> one_down = {{30, 0}, {450, 3}, {900, 9}};  // (step, AGV)
+  int one_down_periods = 100;  // 0: no such runs
   SimulationConfig simulation;  // faults are set per run; breakdown durations from here
   SolverOptions solver_options;
   std::string csv;

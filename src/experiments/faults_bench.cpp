@@ -11,6 +11,7 @@ namespace {
 struct Arm {
   std::string label;  // "none", "delay 5 %", "1 AGV down"
   double delay_prob = 0, agvs_down = 0;
+  int broken_step = 0, broken_agv = -1, broken_steps = 0;  // one scheduled breakdown, when broken_agv >= 0
 };
 
 // Breakdowns per AGV-hour that leave `down` of `agvs` AGVs down on average: each AGV is down
@@ -28,6 +29,11 @@ void run_faults_bench(const FaultsBenchConfig& config, std::FILE* out) {
   for (double p : config.delay_probs) arms.push_back({fmt::format("delay {:g} %", 100 * p), p, 0});
   for (double k : config.agvs_down) arms.push_back({fmt::format("{:g} AGV{} down", k, k == 1 ? "" : "s"), 0, k});
   const SimulationConfig& sim = config.simulation;
+  if (config.one_down_periods > 0)
+    for (const auto& [t, agv] : config.one_down)
+      if (agv < sim.agvs)
+        arms.push_back({fmt::format("AGV {} down from step {} for {} periods", agv, t, config.one_down_periods), 0, 0, t,
+                        agv, config.one_down_periods * sim.candidates.horizon});
   const double step_seconds = 1.0 / sim.speed_mps;
   fmt::print(out, "{} AGVs, {} periods of {} steps, seed {}, annealers {} reads, breakdowns last {}..{} steps\n\n",
              sim.agvs, sim.iterations, sim.candidates.horizon, sim.seed, config.solver_options.reads,
@@ -44,6 +50,7 @@ void run_faults_bench(const FaultsBenchConfig& config, std::FILE* out) {
         SimulationConfig run = sim;
         run.faults.delay_prob = arm.delay_prob;
         run.faults.breakdown_rate = arm.agvs_down > 0 ? breakdown_rate_for(arm.agvs_down, run.agvs, run.faults, step_seconds) : 0;
+        if (arm.broken_agv >= 0) run.faults.scheduled_breakdowns.push_back({arm.broken_step, arm.broken_agv, arm.broken_steps});
         auto controller = make_controller(name, config.solver_options);
         SimulationResult result;
         {

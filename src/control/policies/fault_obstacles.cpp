@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "control/fault_traps.hpp"
+
 namespace agvroute {
 
 namespace {
@@ -51,6 +53,22 @@ void FaultObstacles::apply(const FleetSnapshot& fleet, TrafficDecisions& decisio
       for (int arc = 0; arc < plant.num_arcs(); ++arc)
         if (plant.arc(arc).segment == b.segment) close_for_all_but(arc, b.steps, -1);
   }
+  // Nobody drives into a trap: it would stay there until the obstacle clears, and with tasks
+  // at stations inside, one AGV after another would follow it in. An AGV whose goal is inside
+  // counts as cut off from it (below), so it keeps off the junctions while it waits.
+  if (keep_out_of_traps_)
+    if (const FaultTraps traps = fault_traps(fleet); traps.any()) {
+      std::vector<int> entries;
+      for (int arc = 0; arc < plant.num_arcs(); ++arc)
+        if (traps.trapped[plant.arc(arc).to] && !traps.trapped[plant.arc(arc).from]) entries.push_back(arc);
+      for (int i = 0; i < fleet.size(); ++i) {
+        const AgvStatus& agv = fleet.agv(i);
+        if (agv.broken_steps > 0 || traps.trapped[agv.node]) continue;
+        for (int arc : entries) decisions.restrictions[i].closed_arcs.push_back({arc, std::max(1L, traps.steps)});
+      }
+      for (int v = 0; v < plant.num_nodes(); ++v)
+        if (traps.trapped[v]) obstacle[v] = true;
+    }
   // An AGV that cannot reach its goal while the obstacles last must not wait for them on a
   // junction (a node of more than two roads): there it would plug the roads of everyone else.
   std::vector<int> junctions;
@@ -58,7 +76,7 @@ void FaultObstacles::apply(const FleetSnapshot& fleet, TrafficDecisions& decisio
     if (plant.in_arcs(v).size() + plant.out_arcs(v).size() > 2) junctions.push_back(v);
   for (int i = 0; i < fleet.size(); ++i) {
     const AgvStatus& agv = fleet.agv(i);
-    if (agv.goal < 0 || agv.broken_steps > 0 || reaches(plant, agv.node, agv.goal, obstacle)) continue;
+    if (agv.goal < 0 || agv.broken_steps > 0 || obstacle[agv.node] || reaches(plant, agv.node, agv.goal, obstacle)) continue;
     for (int v : junctions) decisions.restrictions[i].no_stop.push_back(v);
   }
 }
