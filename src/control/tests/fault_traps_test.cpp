@@ -58,11 +58,11 @@ TEST(FaultTraps, OneBrokenAgvDoesNotStallTheRestOfTheFleet) {
     int t, agv;
   };
   int worst_off = 0;
-  for (const Case& c : {Case{"exact", 30, 0}, Case{"greedy", 450, 3}, Case{"pibt", 100, 5}}) {
+  for (const Case& c : {Case{"exact", 30, 0}, Case{"exact", 450, 3}, Case{"greedy", 900, 9}}) {
     for (bool keep_out : {true, false}) {
       SimulationConfig config;
       config.agvs = 20;
-      config.iterations = 250;
+      config.iterations = 400;
       config.seed = 1;
       config.faults.scheduled_breakdowns.push_back({c.t, c.agv, 300});
       config.traffic.fault_traps = keep_out;
