@@ -227,18 +227,23 @@ std::vector<bool> World::fault_bound(const FleetSnapshot& now, const std::vector
     }
     bound[i] = !seen[goal];
   }
-  // Queued in a single lane behind a fault-bound AGV.
+  // Boxed in behind fault-bound AGVs: waiting on one, and every road out of its node leads onto
+  // a fault-bound AGV or into an obstacle (a single lane behind one, or a junction whose every
+  // exit holds one).
+  std::vector<bool> held_by_bound(plant_.num_nodes(), false);
+  for (int i = 0; i < n; ++i)
+    if (bound[i]) held_by_bound[fleet_[i].node] = true;
   for (bool changed = true; changed;) {
     changed = false;
     for (int i = 0; i < n; ++i) {
       const int j = waits_for[i];
       if (bound[i] || j < 0 || !bound[j]) continue;
-      const bool single_lane = std::all_of(plant_.out_arcs(fleet_[i].node).begin(), plant_.out_arcs(fleet_[i].node).end(),
-                                           [&](int a) {
-                                             const int w = plant_.arc(a).to;
-                                             return w == fleet_[j].node || obstacle[w] || segment_shut[plant_.arc(a).segment];
-                                           });
-      if (single_lane) bound[i] = changed = true;
+      const auto& exits = plant_.out_arcs(fleet_[i].node);
+      const bool boxed_in = std::all_of(exits.begin(), exits.end(), [&](int a) {
+        const int w = plant_.arc(a).to;
+        return held_by_bound[w] || obstacle[w] || segment_shut[plant_.arc(a).segment];
+      });
+      if (boxed_in) bound[i] = held_by_bound[fleet_[i].node] = changed = true;
     }
   }
   return bound;

@@ -66,6 +66,9 @@ TEST(FaultTraps, OneBrokenAgvDoesNotStallTheRestOfTheFleet) {
       config.seed = 1;
       config.faults.scheduled_breakdowns.push_back({c.t, c.agv, 300});
       config.traffic.fault_traps = keep_out;
+      // Routes past the drop-off also keep most AGVs clear of a trap (they leave the one-way
+      // lanes sooner), so the control run switches both off to show the bound can fail.
+      if (!keep_out) config.candidates.onward_past_dropoff = false;
       SolverOptions options;
       auto controller = make_controller(c.solver, options);
       const SimulationResult result = simulate(plant, *controller, config);
@@ -76,7 +79,7 @@ TEST(FaultTraps, OneBrokenAgvDoesNotStallTheRestOfTheFleet) {
         worst_off = std::max(worst_off, result.faults.max_stall_not_fault_bound);
     }
   }
-  EXPECT_GT(worst_off, 10);  // the test can fail: without the rule the bound does not hold
+  EXPECT_GT(worst_off, 10);  // the test can fail: without the rules the bound does not hold
 }
 
 }  // namespace
