@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "commands/flag_checks.hpp"
 #include "experiments/benchmarks.hpp"
 #include "io/plant_formats.hpp"
 #include "util/errors.hpp"
@@ -86,12 +87,9 @@ void add_bench_robustness_command(CLI::App& app) {
   cmd->add_option("--onward-past-dropoff", sim.candidates.onward_past_dropoff,
                   "a loaded AGV's next task is reserved; routes that reach the drop-off go on towards its pick-up")
       ->capture_default_str();
-  const std::map<std::string, TaskDispatch> dispatches{{"first-come", TaskDispatch::first_come},
-                                                       {"assignment", TaskDispatch::assignment}};
-  cmd->add_option("--dispatch", sim.dispatch, "first-come or assignment (every solver and PIBT)")
-      ->transform(CLI::CheckedTransformer(dispatches, CLI::ignore_case).description(""))
-      ->type_name("first-come|assignment")
-      ->default_str("first-come");
+  add_choice_option(*cmd, "--dispatch", sim.dispatch,
+                    {{"first-come", TaskDispatch::first_come}, {"assignment", TaskDispatch::assignment}},
+                    "first-come or assignment (every solver and PIBT)", "first-come");
   cmd->add_option("--dispatch-lookahead", sim.dispatch_lookahead, "assignment: open tasks beyond one per AGV asking")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--pibt-candidates", sim.traffic.pibt_candidates,

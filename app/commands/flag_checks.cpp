@@ -36,6 +36,18 @@ CLI::Validator whole_number(std::int64_t lo, std::int64_t hi) {
       fmt::format("INT in [{}, {}]", lo, hi));
 }
 
+CLI::Validator one_of(std::vector<std::string> names) {
+  std::string list;
+  for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+  return CLI::Validator(
+      [names, list](std::string& text) -> std::string {
+        for (const std::string& name : names)
+          if (CLI::detail::to_lower(text) == CLI::detail::to_lower(name)) return "";
+        return "must be one of " + list + ", got " + text;
+      },
+      "");
+}
+
 CLI::Validator seed_number() {
   return CLI::Validator(
       [](std::string& text) -> std::string {

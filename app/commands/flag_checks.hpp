@@ -6,6 +6,7 @@
 // types, "-1" (as 2^64 - 1); these do not.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +15,33 @@ namespace agvroute::cli {
 
 // A whole decimal number in [lo, hi].
 CLI::Validator whole_number(std::int64_t lo, std::int64_t hi);
+// One of `names` (any case), else "must be one of a, b, got x".
+CLI::Validator one_of(std::vector<std::string> names);
+
+// A flag that takes one of `choices`' names (any case) and sets `target` to its value; a bad
+// name gets one_of's message (CLI11's CheckedTransformer would list the enum's numbers).
+template <class Enum>
+CLI::Option* add_choice_option(CLI::App& cmd, const std::string& flag, Enum& target,
+                               std::vector<std::pair<std::string, Enum>> choices, const std::string& help,
+                               const std::string& default_name) {
+  std::vector<std::string> names;
+  std::string type;
+  for (const auto& [name, value] : choices) {
+    names.push_back(name);
+    type += (type.empty() ? "" : "|") + name;
+  }
+  return cmd
+      .add_option_function<std::string>(
+          flag,
+          [&target, choices](const std::string& text) {
+            for (const auto& [name, value] : choices)
+              if (CLI::detail::to_lower(name) == CLI::detail::to_lower(text)) target = value;
+          },
+          help)
+      ->check(one_of(names))
+      ->type_name(type)
+      ->default_str(default_name);
+}
 // A seed: a whole decimal number in [0, 2^64 - 1].
 CLI::Validator seed_number();
 // A finite number in [lo, hi]; with `lo_open` it must be strictly greater than lo.

@@ -94,14 +94,11 @@ void add_simulate_command(CLI::App& app) {
   std::string names;
   for (const auto& name : controller_names()) names += (names.empty() ? "" : ", ") + name;
   cmd->add_option("--solver", flags->solver, "solver: " + names)->capture_default_str();
-  const std::map<std::string, Objective> objectives{{"paper", Objective::paper},
-                                                    {"deadlock-aware", Objective::deadlock_aware}};
-  cmd->add_option("--objective", flags->config.candidates.objective,
-                  "deadlock-aware (default: traffic blocks on single-lane corridors, evasion routes, sidings; "
-                  "the paper's problem on one-way plants; docs/deadlocks.md) or paper (the paper's plain d* problem)")
-      ->transform(CLI::CheckedTransformer(objectives, CLI::ignore_case).description(""))
-      ->type_name("paper|deadlock-aware")
-      ->default_str("deadlock-aware");
+  add_choice_option(*cmd, "--objective", flags->config.candidates.objective,
+                    {{"deadlock-aware", Objective::deadlock_aware}, {"paper", Objective::paper}},
+                    "deadlock-aware (default: traffic blocks on single-lane corridors, evasion routes, sidings; "
+                    "the paper's problem on one-way plants; docs/deadlocks.md) or paper (the paper's plain d* problem)",
+                    "deadlock-aware");
   cmd->add_option("--onward-past-pickup", flags->config.candidates.onward_past_pickup,
                   "deadlock-aware: a route that reaches its pick-up within the period goes on towards the drop-off")
       ->capture_default_str();
@@ -146,14 +143,11 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--deadlock-wait", flags->config.deadlock_wait,
                   "periods of waiting on a chain into a cycle or a parked AGV that count as a deadlock")
       ->capture_default_str()->check(whole_number(1, 1'000'000));
-  const std::map<std::string, TaskDispatch> dispatches{{"first-come", TaskDispatch::first_come},
-                                                       {"assignment", TaskDispatch::assignment}};
-  cmd->add_option("--dispatch", flags->config.dispatch,
-                  "first-come (a free AGV takes the next task) or assignment (free AGVs matched to the open tasks "
-                  "by least distance, ties to the longest-waiting task; control/task_assignment.hpp)")
-      ->transform(CLI::CheckedTransformer(dispatches, CLI::ignore_case).description(""))
-      ->type_name("first-come|assignment")
-      ->default_str("first-come");
+  add_choice_option(*cmd, "--dispatch", flags->config.dispatch,
+                    {{"first-come", TaskDispatch::first_come}, {"assignment", TaskDispatch::assignment}},
+                    "first-come (a free AGV takes the next task) or assignment (free AGVs matched to the open tasks "
+                    "by least distance, ties to the longest-waiting task; control/task_assignment.hpp)",
+                    "first-come");
   cmd->add_option("--dispatch-lookahead", flags->config.dispatch_lookahead,
                   "assignment: open tasks in the window beyond one per AGV asking")
       ->capture_default_str()->check(whole_number(0, 10'000));
