@@ -73,8 +73,8 @@ ScaleRow run_in_child(const Plant& plant, const std::string& solver, int agvs, c
     std::string text;
     try {
       const ScaleRow r = run_scale_case(plant, solver, agvs, config);
-      text = fmt::format("ok {} {} {} {} {}\n", r.candidates_ms, r.solve_ms, r.simulate_ms, r.period_ms,
-                         r.tasks_per_step);
+      text = fmt::format("ok {} {} {} {} {} {} {}\n", r.candidates_ms, r.solve_ms, r.simulate_ms, r.period_ms,
+                         r.tasks_per_step, r.limit_hits, r.worst_gap);
     } catch (const std::exception& e) {
       text = std::string("error ") + e.what() + "\n";
     }
@@ -95,8 +95,8 @@ ScaleRow run_in_child(const Plant& plant, const std::string& solver, int agvs, c
   row.agvs = agvs;
   if (text.rfind("ok ", 0) == 0) {
     row.ran = true;
-    std::sscanf(text.c_str() + 3, "%lf %lf %lf %lf %lf", &row.candidates_ms, &row.solve_ms, &row.simulate_ms,
-                &row.period_ms, &row.tasks_per_step);
+    std::sscanf(text.c_str() + 3, "%lf %lf %lf %lf %lf %d %lf", &row.candidates_ms, &row.solve_ms, &row.simulate_ms,
+                &row.period_ms, &row.tasks_per_step, &row.limit_hits, &row.worst_gap);
     row.peak_mb = usage.ru_maxrss / 1024.0;
   } else {
     row.note = text.empty() ? "the run died" : text.substr(0, text.find('\n'));
@@ -125,6 +125,8 @@ ScaleRow run_scale_case(const Plant& plant, const std::string& solver, int agvs,
   row.period_ms = (end_cpu - controller.first_cpu) / periods;
   row.simulate_ms = std::max(0.0, row.period_ms - row.candidates_ms - row.solve_ms);
   row.tasks_per_step = result.completed_tasks / (periods * sim.candidates.horizon);
+  row.limit_hits = result.limit_hits;
+  row.worst_gap = result.worst_gap;
   return row;
 }
 
@@ -134,8 +136,9 @@ std::vector<ScaleRow> run_scale_bench(const Plant& plant, const ScaleBenchConfig
   fmt::print(out, "bench scale: {} ({} nodes, {} stations), {} periods of {} steps per run, seed {}, {} thread(s)\n\n",
              config.plant_label, plant.num_nodes(), plant.stations().size(), config.periods,
              config.simulation.candidates.horizon, config.simulation.seed, config.simulation.candidates.threads);
-  fmt::print(out, "| solver | AGVs | candidates ms | solve ms | simulate ms | period ms | peak MB | tasks/step | vs baseline |\n");
-  fmt::print(out, "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  fmt::print(out, "| solver | AGVs | candidates ms | solve ms | simulate ms | period ms | peak MB | tasks/step | "
+                  "periods not proven optimal | vs baseline |\n");
+  fmt::print(out, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   std::fflush(out);
   for (const std::string& solver : config.solvers) {
     double last_ms = 0;
@@ -161,11 +164,16 @@ std::vector<ScaleRow> run_scale_bench(const Plant& plant, const ScaleBenchConfig
       }
       row.baseline_ms = baseline_of(config.baseline, plant.num_nodes(), solver, agvs);
       if (row.ran) {
-        fmt::print(out, "| {} | {} | {} | {} | {} | {} | {:.0f} | {:.2f} | {} |\n", solver, agvs, ms(row.candidates_ms),
-                   ms(row.solve_ms), ms(row.simulate_ms), ms(row.period_ms), row.peak_mb, row.tasks_per_step,
+        const std::string proven =
+            solver != "exact" ? "-"
+            : row.limit_hits == 0 ? "0"
+                                  : fmt::format("{} (gap {:.2g})", row.limit_hits, row.worst_gap);
+        fmt::print(out, "| {} | {} | {} | {} | {} | {} | {:.0f} | {:.2f} | {} | {} |\n", solver, agvs,
+                   ms(row.candidates_ms), ms(row.solve_ms), ms(row.simulate_ms), ms(row.period_ms), row.peak_mb,
+                   row.tasks_per_step, proven,
                    row.baseline_ms > 0 ? fmt::format("{:.3f}", row.period_ms / row.baseline_ms) : "-");
       } else {
-        fmt::print(out, "| {} | {} | {} | | | | | | {} |\n", solver, agvs, row.note,
+        fmt::print(out, "| {} | {} | {} | | | | | | | {} |\n", solver, agvs, row.note,
                    row.baseline_ms > 0 ? fmt::format("(baseline {} ms)", ms(row.baseline_ms)) : "-");
       }
       std::fflush(out);
@@ -180,7 +188,8 @@ std::vector<ScaleRow> run_scale_bench(const Plant& plant, const ScaleBenchConfig
       nlohmann::json j = {{"solver", r.solver}, {"agvs", r.agvs}};
       if (r.ran) {
         j.update({{"candidates_ms", r.candidates_ms}, {"solve_ms", r.solve_ms}, {"simulate_ms", r.simulate_ms},
-                  {"period_ms", r.period_ms}, {"peak_mb", r.peak_mb}, {"tasks_per_step", r.tasks_per_step}});
+                  {"period_ms", r.period_ms}, {"peak_mb", r.peak_mb}, {"tasks_per_step", r.tasks_per_step},
+                  {"limit_hits", r.limit_hits}, {"worst_gap", r.worst_gap}});
       } else {
         j["skipped"] = r.note;
       }

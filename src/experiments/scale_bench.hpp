@@ -3,7 +3,8 @@
 // fleet size it runs a few periods of the simulator in a child process (so each run's peak
 // memory is its own) and reports CPU ms per period split into candidates (policies, candidate
 // routes, problem), solve and simulate (the world's step), the child's peak resident memory,
-// tasks completed per step, and the ratio to a stored baseline (docs/bench/scale-baseline.json).
+// tasks completed per step, the periods an exact solver did not prove optimal, and the ratio to
+// a stored baseline (docs/bench/scale-baseline.json).
 //
 // How the split is measured: process CPU time is read around every plan() call and at the end
 // of every period; the solver's share of plan() is its wall time (PlannedMoves::solve_ms) scaled
@@ -40,6 +41,10 @@ struct ScaleRow {
   std::string note;  // why it was skipped
   double candidates_ms = 0, solve_ms = 0, simulate_ms = 0, period_ms = 0;  // CPU per period
   double peak_mb = 0, tasks_per_step = 0;
+  // Periods whose plan the solver did not prove optimal (a time limit hit in some component;
+  // exact only, 0 elsewhere) and the largest relative gap left then.
+  int limit_hits = 0;
+  double worst_gap = 0;
   double baseline_ms = 0;  // 0: no baseline for it
 };
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
 
 #include "experiments/scale_bench.hpp"
 #include "plant/generate.hpp"
@@ -59,4 +60,26 @@ TEST(ScaleBench, SkipsRunsOverTheBudgetAndSaysSo) {
   EXPECT_FALSE(rows[1].ran);
   EXPECT_NE(rows[1].note.find("budget"), std::string::npos);
   EXPECT_FALSE(rows[2].ran);
+}
+
+TEST(ScaleBench, ShowsWhetherExactProvedEveryPeriodOptimal) {
+  // exact's rows say how many periods it did not prove optimal (0 here, well inside its limit);
+  // the other solvers prove nothing and show "-".
+  const Plant plant = small_kiva();
+  ScaleBenchConfig config;
+  config.solvers = {"exact", "greedy"};
+  config.fleets = {24};
+  config.periods = 3;
+  std::FILE* out = std::tmpfile();
+  const std::vector<ScaleRow> rows = run_scale_bench(plant, config, out);
+  std::rewind(out);
+  std::string text;
+  for (int c; (c = std::fgetc(out)) != EOF;) text.push_back(static_cast<char>(c));
+  std::fclose(out);
+  ASSERT_TRUE(rows[0].ran && rows[1].ran) << rows[0].note << rows[1].note;
+  EXPECT_EQ(rows[0].limit_hits, 0);
+  EXPECT_EQ(rows[0].worst_gap, 0);
+  EXPECT_NE(text.find("periods not proven optimal"), std::string::npos) << text;
+  EXPECT_NE(text.find(" | 0 | -"), std::string::npos) << text;  // exact: 0, no baseline
+  EXPECT_NE(text.find(" | - | -"), std::string::npos) << text;  // greedy
 }
