@@ -188,8 +188,8 @@ std::vector<bool> World::next_to_fault(const FleetSnapshot& now, const std::vect
 // broken down in the last period; or no way from its node to its goal avoids the obstacles (the
 // nodes of AGVs broken down in the last period, blocked nodes, blocked segments), or its goal lies
 // in a trap of the obstacles broken down now (control/fault_traps.hpp); or it waits for
-// a fault-bound AGV ahead and has no other road out of its node (a single lane: every out-arc
-// leads onto that AGV's node or into an obstacle). The last rule is applied until nothing changes.
+// a fault-bound AGV ahead and has no other road out of its node (every out-arc leads onto a
+// fault-bound AGV's node or into an obstacle). The last rule is applied until nothing changes.
 std::vector<bool> World::fault_bound(const FleetSnapshot& now, const std::vector<int>& waits_for) const {
   const int n = size();
   std::vector<bool> obstacle(plant_.num_nodes(), false), segment_shut(plant_.num_segments(), false);
