@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "plant/strong_components.hpp"
+
 namespace agvroute {
 
 FaultTraps fault_traps(const FleetSnapshot& fleet) {
@@ -26,51 +28,18 @@ FaultTraps fault_traps(const FleetSnapshot& fleet) {
     const auto& a = plant.arc(arc);
     return !closed[a.from] && !closed[a.to] && !shut[a.segment];
   };
-  // Strongly connected parts of the open roads (Tarjan, iterative), the largest kept.
-  std::vector<int> index(nodes, -1), low(nodes, 0), part(nodes, -1), stack;
-  std::vector<bool> on_stack(nodes, false);
-  std::vector<int> part_size;
-  int counter = 0;
-  for (int root = 0; root < nodes; ++root) {
-    if (closed[root] || index[root] >= 0) continue;
-    std::vector<std::pair<int, std::size_t>> call{{root, 0}};
-    index[root] = low[root] = counter++;
-    stack.push_back(root);
-    on_stack[root] = true;
-    while (!call.empty()) {
-      auto& [v, next] = call.back();
-      const auto& out = plant.out_arcs(v);
-      if (next < out.size()) {
-        const int arc = out[next++];
-        if (!open(arc)) continue;
-        const int w = plant.arc(arc).to;
-        if (index[w] < 0) {
-          index[w] = low[w] = counter++;
-          stack.push_back(w);
-          on_stack[w] = true;
-          call.push_back({w, 0});
-        } else if (on_stack[w]) {
-          low[v] = std::min(low[v], index[w]);
-        }
-        continue;
-      }
-      if (low[v] == index[v]) {
-        const int id = static_cast<int>(part_size.size());
-        part_size.push_back(0);
-        for (int w = -1; w != v;) {
-          w = stack.back();
-          stack.pop_back();
-          on_stack[w] = false;
-          part[w] = id;
-          ++part_size[id];
-        }
-      }
-      const int done = v;
-      call.pop_back();
-      if (!call.empty()) low[call.back().first] = std::min(low[call.back().first], low[done]);
-    }
-  }
-  if (part_size.empty()) return traps;
+  // Strongly connected parts of the open roads, the largest kept.
+  std::vector<std::vector<int>> out(nodes);
+  for (int v = 0; v < nodes; ++v)
+    if (!closed[v])
+      for (int arc : plant.out_arcs(v))
+        if (open(arc)) out[v].push_back(plant.arc(arc).to);
+  const StrongComponents parts = strong_components(out);
+  const std::vector<int>& part = parts.of;
+  std::vector<int> part_size(parts.count, 0);
+  for (int v = 0; v < nodes; ++v)
+    if (!closed[v]) ++part_size[part[v]];
+  if (std::all_of(part_size.begin(), part_size.end(), [](int size) { return size == 0; })) return traps;
   const int main = static_cast<int>(std::max_element(part_size.begin(), part_size.end()) - part_size.begin());
   // Who reaches the main part: backwards from it along open roads.
   std::vector<bool> reaches(nodes, false);

@@ -9,6 +9,7 @@
 #include <tinyxml2.h>
 
 #include "io/text.hpp"
+#include "plant/strong_components.hpp"
 #include "util/errors.hpp"
 #include "util/files.hpp"
 
@@ -41,55 +42,12 @@ struct Draft {
   std::vector<DraftArc> arcs;
 };
 
-// Strongly connected components (Tarjan, iterative); returns a component number per node.
-std::vector<int> strong_components(int n, const std::vector<DraftArc>& arcs) {
-  std::vector<std::vector<int>> out(n);
-  for (const DraftArc& a : arcs) out[a.from].push_back(a.to);
-  std::vector<int> index(n, -1), low(n, 0), component(n, -1), stack;
-  std::vector<bool> on_stack(n, false);
-  int counter = 0, components = 0;
-  for (int root = 0; root < n; ++root) {
-    if (index[root] >= 0) continue;
-    std::vector<std::pair<int, std::size_t>> work{{root, 0}};
-    index[root] = low[root] = counter++;
-    stack.push_back(root);
-    on_stack[root] = true;
-    while (!work.empty()) {
-      auto& [v, next] = work.back();
-      if (next < out[v].size()) {
-        const int w = out[v][next++];
-        if (index[w] < 0) {
-          index[w] = low[w] = counter++;
-          stack.push_back(w);
-          on_stack[w] = true;
-          work.push_back({w, 0});
-        } else if (on_stack[w]) {
-          low[v] = std::min(low[v], index[w]);
-        }
-        continue;
-      }
-      if (low[v] == index[v]) {
-        int w;
-        do {
-          w = stack.back();
-          stack.pop_back();
-          on_stack[w] = false;
-          component[w] = components;
-        } while (w != v);
-        ++components;
-      }
-      const int finished = v;
-      work.pop_back();
-      if (!work.empty()) low[work.back().first] = std::min(low[work.back().first], low[finished]);
-    }
-  }
-  return component;
-}
-
 ImportedPlant finish(const Draft& draft, const std::string& source) {
   const int n = static_cast<int>(draft.nodes.size());
   if (n == 0) fail_input(source, "no free cell or point to make a plant of");
-  const std::vector<int> component = strong_components(n, draft.arcs);
+  std::vector<std::vector<int>> out(n);
+  for (const DraftArc& a : draft.arcs) out[a.from].push_back(a.to);
+  const std::vector<int> component = strong_components(out).of;
   std::map<int, int> sizes;
   for (int c : component) ++sizes[c];
   int keep = component[0];

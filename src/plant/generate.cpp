@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "plant/strong_components.hpp"
 #include "util/errors.hpp"
 #include "util/rng.hpp"
 
@@ -99,49 +100,14 @@ class PlantBuilder {
   }
 
  private:
-  // Strongly connected component of every node (Kosaraju), numbered from 0.
+  // Strongly connected component of every node, numbered from 0.
   std::vector<int> components() const {
-    const int n = num_nodes();
-    std::vector<std::vector<int>> out(n), in(n);
+    std::vector<std::vector<int>> out(num_nodes());
     for (const auto& [key, dirs] : edges_) {
-      if (dirs & 1) out[key.first].push_back(key.second), in[key.second].push_back(key.first);
-      if (dirs & 2) out[key.second].push_back(key.first), in[key.first].push_back(key.second);
+      if (dirs & 1) out[key.first].push_back(key.second);
+      if (dirs & 2) out[key.second].push_back(key.first);
     }
-    std::vector<int> order;
-    std::vector<bool> seen(n, false);
-    for (int s = 0; s < n; ++s) {
-      if (seen[s]) continue;
-      std::vector<std::pair<int, std::size_t>> stack{{s, 0}};
-      seen[s] = true;
-      while (!stack.empty()) {
-        auto& [v, k] = stack.back();
-        if (k < out[v].size()) {
-          const int w = out[v][k++];
-          if (!seen[w]) {
-            seen[w] = true;
-            stack.push_back({w, 0});
-          }
-        } else {
-          order.push_back(v);
-          stack.pop_back();
-        }
-      }
-    }
-    std::vector<int> part(n, -1);
-    int parts = 0;
-    for (auto it = order.rbegin(); it != order.rend(); ++it) {
-      if (part[*it] >= 0) continue;
-      std::vector<int> stack{*it};
-      part[*it] = parts;
-      while (!stack.empty()) {
-        const int v = stack.back();
-        stack.pop_back();
-        for (int w : in[v])
-          if (part[w] < 0) part[w] = parts, stack.push_back(w);
-      }
-      ++parts;
-    }
-    return part;
+    return strong_components(out).of;
   }
 
   std::map<std::pair<long, long>, int> at_;
