@@ -88,6 +88,12 @@ void add_bench_scale_command(CLI::App& app) {
       ->capture_default_str()->check(finite_number(0, kMaxTimeLimitS, true));
   cmd->add_option("--reads", c.solver_options.reads, "sa-onehot and other annealers: reads per problem")
       ->capture_default_str()->check(whole_number(1, kMaxReads));
+  cmd->add_option("--sweeps", c.solver_options.sweeps, "annealers: sweeps per read (0: each sampler's default)")
+      ->capture_default_str()->check(whole_number(0, kMaxSweeps));
+  cmd->add_option("--submission", c.solver_options.submission,
+                  "annealers: whole (one problem), components (one per conflict component, AGVs alone take their "
+                  "cheapest route) or components-relative; default: each solver's own")
+      ->check(one_of({"whole", "components", "components-relative"}));
   cmd->add_option("--closure-rows", flags->closure_rows,
                   "an AGV with closed arcs gets its goal's distance rows under them as its searches' heuristic; "
                   "false: searches guided by the plant's table (the same routes, slower)")
