@@ -3,6 +3,7 @@
 //   deadlock: each controller with the deadlock-aware objective and with the paper's plain one,
 //             same plant, tasks and seed, one row each (docs/deadlocks.md)
 //   robustness: every solver over generated plants, the repo's plants and maps, against PIBT
+//   lifelong: goals reached in a number of steps against a reference planner's (RHCR-PBS on kiva)
 //   quality:  the share of non-trivial periods of a recorded greedy run where each solver's
 //             plan is the exact optimum, and the time per period (docs/samplers.md)
 #include <cstdint>
@@ -11,6 +12,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "control/simulator.hpp"
 #include "plant/plant.hpp"
@@ -99,5 +102,34 @@ struct ExactBenchConfig {
   SimulationConfig simulation;     // seed, candidates, objective (agvs and iterations set per fleet)
 };
 void run_exact_bench(const ExactBenchConfig& config, std::FILE* out);
+
+// Lifelong throughput against a reference planner (docs/bench/lifelong.md): each solver runs the
+// fleet for `steps` steps (periods of H steps, the last one cut at `steps`) on `plant`, and the
+// goals reached are counted as RHCR counts them (Li et al., "Lifelong Multi-Agent Path Finding
+// in Large-Scale Warehouses", AAAI 2021): an agvroute task is two goals, its pick-up and its
+// drop-off, each counted when reached within the steps. The reference rows ({"agvs", "goals"})
+// come from a file; the table gives goals over the reference's, the steps per goal over the
+// shortest distance (how much of the travel is detour or waiting), the working rate and the
+// longest stall.
+struct LifelongStats {
+  int goals = 0;            // pick-ups and drop-offs reached within the steps
+  int tasks = 0;            // drop-offs reached within the steps
+  double detour = 0;        // steps taken over shortest distance, summed over the goals reached
+};
+// The goals of a run (its positions and events) within its first `steps` steps.
+LifelongStats lifelong_stats(const Plant& plant, const DistanceTable& distances, const SimulationResult& run, int steps);
+
+struct LifelongBenchConfig {
+  Plant plant;
+  std::string plant_name;
+  std::vector<std::string> solvers = {"exact", "sa-onehot", "greedy", "pibt"};
+  std::vector<int> fleets = {20, 60, 100, 200, 400};
+  int steps = 501;
+  int stall_bound = 10;
+  nlohmann::json reference;  // {"name", "source", "steps", "rows": [{"agvs", "goals"}]}, or null
+  SimulationConfig simulation;  // seed, candidates, traffic; agvs and iterations are set per run
+  SolverOptions solver_options;
+};
+void run_lifelong_bench(const LifelongBenchConfig& config, std::FILE* out);
 
 }  // namespace agvroute::experiments

@@ -1,0 +1,105 @@
+// `agvroute bench lifelong`: goals reached in 501 steps on RHCR's kiva.map (or any plant), per
+// solver and fleet size, against RHCR-PBS's goals (experiments/benchmarks.hpp).
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "commands/flag_checks.hpp"
+#include "experiments/benchmarks.hpp"
+#include "io/plant_formats.hpp"
+#include "plant/generate.hpp"
+#include "util/errors.hpp"
+#include "util/files.hpp"
+
+namespace agvroute::cli {
+
+namespace {
+
+// RHCR-PBS (Li et al., AAAI 2021; github.com/Jiaoyang-Li/RHCR, solver PBS) on
+// kiva.map, 501 steps: the goals issue 14 reports, measured outside this repo. RHCR's kiva.map
+// is `plant generate --family kiva --width 3 --height 8` node for node.
+constexpr const char* kRhcrPbsKiva = R"({"name": "RHCR-PBS",
+  "source": "upstream RHCR, PBS, kiva.map, 501 steps; figures from issue 14, measured outside this repo",
+  "steps": 501, "rows": [{"agvs": 20, "goals": 406}, {"agvs": 60, "goals": 1126}, {"agvs": 100, "goals": 1658}]})";
+
+struct LifelongFlags {
+  experiments::LifelongBenchConfig config;
+  std::string plant_file, from, reference_file;
+};
+
+void run_lifelong(LifelongFlags flags) {
+  experiments::LifelongBenchConfig& config = flags.config;
+  if (config.fleets.empty()) fail_input("--agvs", "needs at least one fleet size");
+  for (int agvs : config.fleets)
+    if (agvs < 1 || agvs > kMaxAgvs) fail_input("--agvs", fmt::format("must be between 1 and {}, got {}", kMaxAgvs, agvs));
+  if (config.solvers.empty()) fail_input("--solvers", "needs at least one solver");
+  for (const std::string& name : config.solvers) make_controller(name, config.solver_options);
+  if (flags.plant_file.empty()) {
+    GenerateOptions o;
+    o.family = "kiva";
+    o.width = 3;
+    o.height = 8;
+    config.plant = Plant::from_json(generate_plant(o), "kiva");
+    config.plant_name = "RHCR's kiva.map (plant generate --family kiva --width 3 --height 8)";
+    if (flags.reference_file.empty()) config.reference = nlohmann::json::parse(kRhcrPbsKiva);
+  } else {
+    const std::string text = read_text_file(flags.plant_file);
+    const std::string from = flags.from.empty() ? guess_plant_format(flags.plant_file, text) : flags.from;
+    if (from.empty()) fail_input(flags.plant_file, "cannot tell the format from the name; give --from");
+    config.plant = from == "json" ? Plant::load(flags.plant_file)
+                                  : Plant::from_json(import_plant(text, from, flags.plant_file).plant, flags.plant_file);
+    config.plant_name = std::filesystem::path(flags.plant_file).filename().string();
+  }
+  if (!flags.reference_file.empty() && flags.reference_file != "none") {
+    const nlohmann::json doc = read_json_file(flags.reference_file);
+    bool good = doc.is_object() && doc.contains("rows") && doc["rows"].is_array();
+    if (good)
+      for (const auto& row : doc["rows"])
+        good = good && row.is_object() && row.contains("agvs") && row["agvs"].is_number_integer() &&
+               row.contains("goals") && row["goals"].is_number_integer();
+    if (!good) fail_input(flags.reference_file, "rows: a reference is {\"name\", \"rows\": [{\"agvs\": N, \"goals\": G}]}");
+    config.reference = doc;
+  }
+  if (flags.reference_file == "none") config.reference = nullptr;
+  experiments::run_lifelong_bench(config, stdout);
+}
+
+void add_bench_lifelong_command(CLI::App& app) {
+  auto flags = std::make_shared<LifelongFlags>();
+  experiments::LifelongBenchConfig& c = flags->config;
+  c.solver_options.reads = 20;
+  SimulationConfig& sim = c.simulation;
+  CLI::App* cmd = app.get_subcommand("bench")->add_subcommand(
+      "lifelong", "goals reached in a number of steps per solver and fleet size, against RHCR-PBS on kiva.map");
+  cmd->add_option("--plant", flags->plant_file, "plant or map file (default: RHCR's kiva.map, generated)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--from", flags->from, "format of --plant: movingai | rhcr-grid | rhcr-map | opentcs | json (default: from the name)")
+      ->check(one_of({"movingai", "rhcr-grid", "rhcr-map", "opentcs", "json"}));
+  cmd->add_option("--reference", flags->reference_file,
+                  "reference goals, {\"name\", \"source\", \"rows\": [{\"agvs\", \"goals\"}]} (default: RHCR-PBS on the default "
+                  "plant; none: no reference)");
+  cmd->add_option("--solvers", c.solvers, "solvers")->delimiter(',')->capture_default_str();
+  cmd->add_option("--agvs", c.fleets, "fleet sizes")->delimiter(',')->capture_default_str();
+  cmd->add_option("--steps", c.steps, "steps per run")->capture_default_str()->check(whole_number(1, 1'000'000));
+  cmd->add_option("--seed", sim.seed, "seed for start nodes and tasks")->capture_default_str()->check(seed_number());
+  cmd->add_option("--horizon", sim.candidates.horizon, "steps per period (H)")->capture_default_str()->check(whole_number(1, 100));
+  cmd->add_option("--candidates", sim.candidates.candidates, "candidate routes per AGV")
+      ->capture_default_str()->check(whole_number(1, 100));
+  cmd->add_option("--stall-bound", c.stall_bound, "periods of stall shown in bold beyond")
+      ->capture_default_str()->check(whole_number(1, 1'000'000));
+  cmd->add_option("--corridor-flow", sim.traffic.corridor_flow, "one direction at a time on single-lane corridors")
+      ->capture_default_str();
+  cmd->add_option("--pibt-candidates", sim.traffic.pibt_candidates,
+                  "PIBT's plan for the period as one more candidate route per AGV")
+      ->capture_default_str();
+  add_solver_options(*cmd, c.solver_options);
+  cmd->callback([flags] { run_lifelong(*flags); });
+}
+
+}  // namespace
+
+AGVROUTE_COMMAND(87, add_bench_lifelong_command);
+
+}  // namespace agvroute::cli
