@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "control/faults.hpp"
+#include "control/simulator.hpp"
 #include "solvers/solver.hpp"
 
 namespace agvroute::cli {
@@ -22,6 +23,9 @@ void add_solver_options(CLI::App& command, SolverOptions& options);
 // After parsing: a solver flag given on the command line that `solver` does not read is an
 // InputError naming the flag (the registry, solvers/solver.hpp, says what each solver reads).
 void check_solver_flags(const CLI::App& command, const std::string& solver);
+// The deadlock-aware problem's and the controller's policy flags (--objective, --sidings,
+// --corridor-flow, --rescue-after, --dispatch, ...; app/commands/policy_flags.cpp).
+void add_policy_options(CLI::App& command, SimulationConfig& config);
 // The fault-model flags (app/commands/fault_flags.cpp), and the FaultConfig they make on a plant
 // (InputError naming the flag or file on a bad one).
 struct FaultFlags {

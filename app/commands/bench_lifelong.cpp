@@ -89,11 +89,7 @@ void add_bench_lifelong_command(CLI::App& app) {
       ->capture_default_str()->check(whole_number(1, 100));
   cmd->add_option("--stall-bound", c.stall_bound, "periods of stall shown in bold beyond")
       ->capture_default_str()->check(whole_number(1, 1'000'000));
-  cmd->add_option("--corridor-flow", sim.traffic.corridor_flow, "one direction at a time on single-lane corridors")
-      ->capture_default_str();
-  cmd->add_option("--pibt-candidates", sim.traffic.pibt_candidates,
-                  "PIBT's plan for the period as one more candidate route per AGV")
-      ->capture_default_str();
+  add_policy_options(*cmd, sim);
   add_solver_options(*cmd, c.solver_options);
   cmd->callback([flags] { run_lifelong(*flags); });
 }

@@ -94,63 +94,7 @@ void add_simulate_command(CLI::App& app) {
   std::string names;
   for (const auto& name : controller_names()) names += (names.empty() ? "" : ", ") + name;
   cmd->add_option("--solver", flags->solver, "solver: " + names)->capture_default_str();
-  add_choice_option(*cmd, "--objective", flags->config.candidates.objective,
-                    {{"deadlock-aware", Objective::deadlock_aware}, {"paper", Objective::paper}},
-                    "deadlock-aware (default: traffic blocks on single-lane corridors, evasion routes, sidings; "
-                    "the paper's problem on one-way plants; docs/deadlocks.md) or paper (the paper's plain d* problem)",
-                    "deadlock-aware");
-  cmd->add_option("--onward-past-pickup", flags->config.candidates.onward_past_pickup,
-                  "deadlock-aware: a route that reaches its pick-up within the period goes on towards the drop-off")
-      ->capture_default_str();
-  cmd->add_option("--onward-past-dropoff", flags->config.candidates.onward_past_dropoff,
-                  "deadlock-aware: a loaded AGV's next task is reserved for it, and a route that reaches the "
-                  "drop-off within the period goes on towards that task's pick-up")
-      ->capture_default_str();
-  cmd->add_option("--evasion-routes", flags->config.candidates.evasion_routes,
-                  "deadlock-aware: give blocked or stalled AGVs routes that step aside or back up")
-      ->capture_default_str();
-  cmd->add_option("--sidings", flags->config.traffic.sidings,
-                  "deadlock-aware: siding routes and the rule for who yields in a head-on meeting")
-      ->capture_default_str();
-  cmd->add_option("--traffic-blocks", flags->config.traffic.traffic_blocks,
-                  "deadlock-aware: one-direction blocks on single-lane corridors, last-in-first-out dead ends")
-      ->capture_default_str();
-  cmd->add_option("--corridor-flow", flags->config.traffic.corridor_flow,
-                  "deadlock-aware: one direction at a time on single-lane corridors (with --traffic-blocks)")
-      ->capture_default_str();
-  cmd->add_option("--dead-end-stack", flags->config.traffic.dead_end_stack,
-                  "deadlock-aware: a dead end takes a further AGV when all inside are deeper in than it must go "
-                  "(false: one AGV at a time)")
-      ->capture_default_str();
-  cmd->add_option("--rescue-after", flags->config.traffic.rescue_after,
-                  "deadlock-aware: periods an AGV with a task may stand before PIBT leads it out (0: off)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
-  cmd->add_option("--rescue-hold", flags->config.traffic.rescue_hold,
-                  "deadlock-aware: periods a rescued AGV stays led by PIBT")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
-  cmd->add_option("--fault-traps", flags->config.traffic.fault_traps,
-                  "keep AGVs out of the nodes a broken-down AGV or a blocked resource cuts off from the rest of the "
-                  "plant, unless their goal is there (docs/faults.md)")
-      ->capture_default_str();
-  cmd->add_option("--pibt-candidates", flags->config.traffic.pibt_candidates,
-                  "deadlock-aware: PIBT's plan for the period as one more candidate route per AGV")
-      ->capture_default_str();
-  cmd->add_option("--aging", flags->config.candidates.aging, "deadlock-aware: weight added per stalled period")
-      ->capture_default_str()->check(finite_number(0, 1e6));
-  cmd->add_option("--priority-weight", flags->config.candidates.priority,
-                  "deadlock-aware: weight spread of the priority order")
-      ->capture_default_str()->check(finite_number(0, 1e6));
-  cmd->add_option("--deadlock-wait", flags->config.deadlock_wait,
-                  "periods of waiting on a chain into a cycle or a parked AGV that count as a deadlock")
-      ->capture_default_str()->check(whole_number(1, 1'000'000));
-  add_choice_option(*cmd, "--dispatch", flags->config.dispatch,
-                    {{"first-come", TaskDispatch::first_come}, {"assignment", TaskDispatch::assignment}},
-                    "first-come (a free AGV takes the next task) or assignment (free AGVs matched to the open tasks "
-                    "by least distance, ties to the longest-waiting task; control/task_assignment.hpp)",
-                    "first-come");
-  cmd->add_option("--dispatch-lookahead", flags->config.dispatch_lookahead,
-                  "assignment: open tasks in the window beyond one per AGV asking")
-      ->capture_default_str()->check(whole_number(0, 10'000));
+  add_policy_options(*cmd, flags->config);
   cmd->add_option("--seed", flags->config.seed, "seed for start nodes, tasks and stochastic solvers (0 to 2^64 - 1)")
       ->capture_default_str()->check(seed_number());
   cmd->add_option("--speed", flags->config.speed_mps, "AGV speed (m/s, > 0 and at most 100); one 1 m arc per step")
