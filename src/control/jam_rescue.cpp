@@ -1,5 +1,7 @@
 #include "control/jam_rescue.hpp"
 
+#include <algorithm>
+
 #include "control/seed_streams.hpp"
 #include "util/rng.hpp"
 
@@ -7,6 +9,7 @@ namespace agvroute {
 
 void JamRescue::start(const Plant& plant, const DistanceTable& distances, const ControllerSetup& setup) {
   pibt_.start(plant, distances, setup);
+  distances_ = &distances;
   after_ = setup.traffic.rescue_after;
   seed_ = derive_seed(setup.seed, seed_stream::jam_rescue);
   hold_ = setup.traffic.rescue_hold;
@@ -35,7 +38,7 @@ bool JamRescue::apply(const FleetSnapshot& fleet, PlannedMoves& moves) {
     const AgvStatus& agv = fleet.agv(i);
     at[i] = agv.node;
     goals[i] = agv.goal;
-    after_goal[i] = agv.next_goal;
+    after_goal[i] = agv.next_goal >= 0 ? agv.next_goal : agv.after_dropoff;  // where the routes go on to
     on_plan[i] = !led[i];
     // Above any other agent's priority (PIBT's is steps since the goal changed), in an order
     // drawn afresh every period: where the first cannot move (the far end of a dead end),
@@ -43,11 +46,16 @@ bool JamRescue::apply(const FleetSnapshot& fleet, PlannedMoves& moves) {
     if (led[i]) bonus[i] = 1e9 * (1 + order.uniform());
   }
   pibt_.observe_faults(fleet);  // broken-down AGVs stay, blocked nodes and segments are not entered
+  // The led AGVs in the period's order, for the choice of who leads each step.
+  std::vector<int> led_order;
+  for (int i = 0; i < n; ++i)
+    if (led[i]) led_order.push_back(i);
+  std::sort(led_order.begin(), led_order.end(), [&](int a, int b) { return bonus[a] > bonus[b]; });
   std::vector<std::vector<int>> nodes(n);
   const int steps = moves.steps();
   for (int k = 0; k < steps; ++k) {
     for (int i = 0; i < n; ++i) first[i] = on_plan[i] ? moves.nodes[i][k] : -1;
-    const std::vector<int> next = pibt_.step(at, goals, {&first, &bonus});
+    const std::vector<int> next = lead_step(at, goals, first, bonus, led_order);
     for (int i = 0; i < n; ++i) {
       if (next[i] != first[i]) on_plan[i] = false;
       nodes[i].push_back(next[i]);
@@ -60,6 +68,31 @@ bool JamRescue::apply(const FleetSnapshot& fleet, PlannedMoves& moves) {
   }
   moves.nodes = std::move(nodes);
   return true;
+}
+
+std::vector<int> JamRescue::lead_step(const std::vector<int>& at, const std::vector<int>& goals,
+                                     const std::vector<int>& first, const std::vector<double>& bonus,
+                                     const std::vector<int>& led_order) {
+  // The first led AGV, in the period's order, that this step can bring one arc closer to its
+  // goal goes first. In a dead end the first in the order often cannot: the AGV at the tip
+  // must come out before those behind it can go in, and whoever is planned before it fixes it
+  // in place. Trying the next led AGV as the first is what PIBT's random order would do a
+  // period later, here done at once (docs/deadlocks.md).
+  if (leader_search_) {
+    const DistanceTable& d = *distances_;
+    for (int leader : led_order) {
+      if (goals[leader] < 0) continue;
+      PibtController trial = pibt_;
+      std::vector<double> lifted = bonus;
+      lifted[leader] = 4e9;  // above every led AGV (1e9 to 2e9)
+      std::vector<int> next = trial.step(at, goals, {&first, &lifted});
+      if (d.to_station(next[leader], goals[leader]) < d.to_station(at[leader], goals[leader])) {
+        pibt_ = std::move(trial);
+        return next;
+      }
+    }
+  }
+  return pibt_.step(at, goals, {&first, &bonus});
 }
 
 }  // namespace agvroute

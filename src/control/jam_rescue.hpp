@@ -7,7 +7,9 @@
 //   - the stuck AGVs (and, for `rescue_hold` periods after, the AGVs that were stuck) first in
 //     priority, above everybody else, in an order drawn afresh every period, so each step the
 //     first of them takes its best move and pushes whoever stands in the way (priority
-//     inheritance, with backtracking), and every stuck AGV is first again and again;
+//     inheritance, with backtracking), and every stuck AGV is first again and again; each step
+//     the first of them that the step can bring closer to its goal leads (in a dead end the
+//     one at the tip must come out before the others can go in);
 //   - every other AGV trying the optimisation's planned node first, so it keeps the optimiser's
 //     plan unless it is pushed aside; once pushed off its plan it follows PIBT for the period.
 // The result is collision-free by PIBT's construction (our occupancy model, control/checker.hpp).
@@ -26,9 +28,17 @@ class JamRescue {
   // Replaces `moves` (the optimisation's plan) by the rescue's when some AGV is stuck or still
   // held; returns whether it did.
   bool apply(const FleetSnapshot& fleet, PlannedMoves& moves);
+  // Whether each step is led by the first led AGV that step can bring closer to its goal (on,
+  // the default) or simply by the first in the period's order (off: for the tests).
+  void set_leader_search(bool on) { leader_search_ = on; }
 
  private:
+  std::vector<int> lead_step(const std::vector<int>& at, const std::vector<int>& goals, const std::vector<int>& first,
+                             const std::vector<double>& bonus, const std::vector<int>& led_order);
+
   PibtController pibt_;
+  const DistanceTable* distances_ = nullptr;
+  bool leader_search_ = true;
   int after_ = 0, hold_ = 0;
   std::uint64_t seed_ = 0;
   std::vector<int> held_until_;  // last period AGV i is led as stuck, or -1

@@ -14,7 +14,7 @@ std::vector<std::vector<int>> PibtSuggestion::paths(const FleetSnapshot& fleet, 
   for (int i = 0; i < n; ++i) {
     at[i] = fleet.agv(i).node;
     goals[i] = fleet.agv(i).goal;
-    after_goal[i] = fleet.agv(i).next_goal;
+    after_goal[i] = fleet.agv(i).next_goal >= 0 ? fleet.agv(i).next_goal : fleet.agv(i).after_dropoff;
     paths[i].push_back(at[i]);
   }
   pibt_.observe_faults(fleet);
@@ -24,7 +24,7 @@ std::vector<std::vector<int>> PibtSuggestion::paths(const FleetSnapshot& fleet, 
       at[i] = next[i];
       if (!arrived[i]) paths[i].push_back(at[i]);
       if (goals[i] >= 0 && at[i] == goals[i]) {
-        arrived[i] = after_goal[i] < 0;  // at a pick-up it goes on to the drop-off
+        arrived[i] = after_goal[i] < 0;  // it goes on where the routes do: pick-up, drop-off, reserved pick-up
         goals[i] = after_goal[i];
         after_goal[i] = -1;
       }
