@@ -124,3 +124,79 @@ TEST(JamRescue, AgvsThatAreNotStuckKeepTheOptimisersPlanUnlessPushed) {
   EXPECT_EQ(moves.nodes[0], (std::vector<int>{plant.index_of(1), plant.index_of(2), plant.index_of(3)}));
   EXPECT_EQ(moves.nodes[1], std::vector<int>(3, plant.index_of(7)));  // plain PIBT would head west
 }
+
+namespace {
+
+// A one-way ring 0 -> 1 -> ... -> 7 -> 0 with a two-way dead-end spur 2 - 10 - 11 - 12 - 13
+// off node 2; stations at 6 (on the ring), 12 and 13 (the tip).
+Plant ring_with_spur() {
+  nlohmann::json doc = {{"name", "ring-with-spur"}, {"nodes", nlohmann::json::array()}, {"edges", nlohmann::json::array()}};
+  for (int i = 0; i < 8; ++i) doc["nodes"].push_back({{"id", i}, {"x", i}, {"y", 0}, {"station", i == 6}});
+  for (int i = 10; i < 14; ++i) doc["nodes"].push_back({{"id", i}, {"x", 2}, {"y", i - 9}, {"station", i >= 12}});
+  for (int i = 0; i < 8; ++i) doc["edges"].push_back({{"from", i}, {"to", (i + 1) % 8}});
+  doc["edges"].push_back({{"from", 2}, {"to", 10}, {"bidirectional", true}});
+  for (int i = 10; i < 13; ++i) doc["edges"].push_back({{"from", i}, {"to", i + 1}, {"bidirectional", true}});
+  return Plant::from_json(doc, "ring-with-spur");
+}
+
+}  // namespace
+
+TEST(JamRescue, InADeadEndTheAgvAtTheTipLeadsOut) {
+  // A stands at the tip (13) and must get out to 6; B, C and D behind it all want to go deeper
+  // (13, 13, 12). Only A can lead: whoever else goes first pushes the others deeper in and
+  // fixes A in place. With the leader search A comes out in the first step of every period;
+  // without it (the period's random order alone) only when it happens to be drawn first.
+  const Plant plant = ring_with_spur();
+  const DistanceTable distances(plant);
+  for (bool search : {true, false}) {
+    int led_out = 0;
+    for (int period = 0; period < 24; ++period) {
+      JamRescue rescue;
+      rescue.start(plant, distances, setup_for(4));
+      rescue.set_leader_search(search);
+      std::vector<AgvStatus> status(4);
+      const int at[] = {13, 12, 11, 10}, goal[] = {6, 13, 13, 12};
+      for (int i = 0; i < 4; ++i) {
+        status[i].node = plant.index_of(at[i]);
+        status[i].goal = plant.index_of(goal[i]);
+        status[i].stall_periods = 3;
+      }
+      const FleetSnapshot fleet(plant, distances, period, 3 * period, status);
+      PlannedMoves moves = waiting(fleet, 3);
+      ASSERT_TRUE(rescue.apply(fleet, moves));
+      std::vector<int> now(4);
+      for (int i = 0; i < 4; ++i) now[i] = status[i].node;
+      for (int k = 0; k < 3; ++k) {
+        std::vector<int> next(4);
+        for (int i = 0; i < 4; ++i) next[i] = moves.nodes[i][k];
+        ASSERT_EQ(count_step_violations(plant, now, next), 0);
+        now = next;
+      }
+      led_out += moves.nodes[0][0] == plant.index_of(12);
+    }
+    if (search)
+      EXPECT_EQ(led_out, 24);
+    else
+      EXPECT_LT(led_out, 24);  // the random order picks A first about one period in four
+  }
+}
+
+TEST(JamRescue, GoesOnPastTheDropOffToTheReservedPickUpAsTheRoutesDo) {
+  // A, loaded and stuck next to its drop-off (0), has its next task's pick-up (8) reserved
+  // (AgvStatus::after_dropoff). In the rescued period it drops off in the first step and heads
+  // for 8 in the next two, as its goal routes would; it does not stand at 0 as an idle AGV.
+  const Plant plant = testkit::corridor_with_pocket();
+  const DistanceTable distances(plant);
+  JamRescue rescue;
+  rescue.start(plant, distances, setup_for(1));
+  std::vector<AgvStatus> status(1);
+  status[0].node = plant.index_of(1);
+  status[0].goal = plant.index_of(0);
+  status[0].loaded = true;
+  status[0].after_dropoff = plant.index_of(8);
+  status[0].stall_periods = 3;
+  const FleetSnapshot fleet(plant, distances, 4, 12, status);
+  PlannedMoves moves = waiting(fleet, 3);
+  ASSERT_TRUE(rescue.apply(fleet, moves));
+  EXPECT_EQ(moves.nodes[0], (std::vector<int>{plant.index_of(0), plant.index_of(1), plant.index_of(2)}));
+}
