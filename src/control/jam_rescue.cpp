@@ -14,6 +14,7 @@ void JamRescue::start(const Plant& plant, const DistanceTable& distances, const 
   seed_ = derive_seed(setup.seed, seed_stream::jam_rescue);
   hold_ = setup.traffic.rescue_hold;
   held_until_.assign(setup.agvs, -1);
+  leader_ = -1;
 }
 
 bool JamRescue::apply(const FleetSnapshot& fleet, PlannedMoves& moves) {
@@ -28,7 +29,10 @@ bool JamRescue::apply(const FleetSnapshot& fleet, PlannedMoves& moves) {
     led[i] = agv.goal >= 0 && held_until_[i] >= period;
     any = any || led[i];
   }
-  if (!any) return false;
+  if (!any) {
+    leader_ = -1;
+    return false;
+  }
 
   std::vector<int> at(n), goals(n), after_goal(n), first(n);
   std::vector<double> bonus(n, 0);
@@ -73,14 +77,21 @@ bool JamRescue::apply(const FleetSnapshot& fleet, PlannedMoves& moves) {
 std::vector<int> JamRescue::lead_step(const std::vector<int>& at, const std::vector<int>& goals,
                                      const std::vector<int>& first, const std::vector<double>& bonus,
                                      const std::vector<int>& led_order) {
-  // The first led AGV, in the period's order, that this step can bring one arc closer to its
-  // goal goes first. In a dead end the first in the order often cannot: the AGV at the tip
+  // The first led AGV that this step can bring one arc closer to its goal goes first: the
+  // last step's leader if it is still led and still after the same goal, then the others in
+  // the period's order. In a dead end the first in the order often cannot: the AGV at the tip
   // must come out before those behind it can go in, and whoever is planned before it fixes it
-  // in place. Trying the next led AGV as the first is what PIBT's random order would do a
-  // period later, here done at once (docs/deadlocks.md).
+  // in place; and once it is on its way out, it must keep the lead, or the next one in the
+  // order pushes it back in (docs/deadlocks.md).
   if (leader_search_) {
     const DistanceTable& d = *distances_;
-    for (int leader : led_order) {
+    std::vector<int> candidates;
+    if (leader_ >= 0 && std::find(led_order.begin(), led_order.end(), leader_) != led_order.end() &&
+        goals[leader_] == leader_goal_)
+      candidates.push_back(leader_);
+    for (int i : led_order)
+      if (i != leader_ || candidates.empty()) candidates.push_back(i);
+    for (int leader : candidates) {
       if (goals[leader] < 0) continue;
       PibtController trial = pibt_;
       std::vector<double> lifted = bonus;
@@ -88,9 +99,12 @@ std::vector<int> JamRescue::lead_step(const std::vector<int>& at, const std::vec
       std::vector<int> next = trial.step(at, goals, {&first, &lifted});
       if (d.to_station(next[leader], goals[leader]) < d.to_station(at[leader], goals[leader])) {
         pibt_ = std::move(trial);
+        leader_ = leader;
+        leader_goal_ = goals[leader];
         return next;
       }
     }
+    leader_ = -1;
   }
   return pibt_.step(at, goals, {&first, &bonus});
 }

@@ -8,8 +8,9 @@
 //     priority, above everybody else, in an order drawn afresh every period, so each step the
 //     first of them takes its best move and pushes whoever stands in the way (priority
 //     inheritance, with backtracking), and every stuck AGV is first again and again; each step
-//     the first of them that the step can bring closer to its goal leads (in a dead end the
-//     one at the tip must come out before the others can go in);
+//     the first of them that the step can bring closer to its goal leads, the last step's
+//     leader first while it is led and after the same goal (in a dead end the one at the tip
+//     must come out, all the way, before the others can go in);
 //   - every other AGV trying the optimisation's planned node first, so it keeps the optimiser's
 //     plan unless it is pushed aside; once pushed off its plan it follows PIBT for the period.
 // The result is collision-free by PIBT's construction (our occupancy model, control/checker.hpp).
@@ -39,6 +40,7 @@ class JamRescue {
   PibtController pibt_;
   const DistanceTable* distances_ = nullptr;
   bool leader_search_ = true;
+  int leader_ = -1, leader_goal_ = -1;  // the AGV that led the last rescued step, and its goal then
   int after_ = 0, hold_ = 0;
   std::uint64_t seed_ = 0;
   std::vector<int> held_until_;  // last period AGV i is led as stuck, or -1
