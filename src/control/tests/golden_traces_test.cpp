@@ -77,8 +77,8 @@ INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
                              Golden{"warehouse-two-way", "sa-onehot", 0xdfb8f55d452898b7ull}  /* 216 tasks */,
                              Golden{"warehouse-two-way", "pibt", 0x051e6c7f5c5cc8b7ull}  /* 19 tasks */,
                              Golden{"mixed", "greedy", 0xec4de7ca9a886b50ull}  /* 180 tasks */,
-                             Golden{"mixed", "exact", 0x71fe58f6bd8479d5ull}  /* 184 tasks */,
-                             Golden{"mixed", "sa-onehot", 0x83280b2dce351adcull}  /* 163 tasks */,
+                             Golden{"mixed", "exact", 0x3cbbb8621e8f15e3ull}  /* 186 tasks */,
+                             Golden{"mixed", "sa-onehot", 0x190071efc5757879ull}  /* 173 tasks */,
                              Golden{"mixed", "pibt", 0xe10543bd3f00f3a6ull}  /* 2 tasks */),
                          [](const auto& info) {
                            std::string name = std::string(info.param.plant) + "_" + info.param.solver;

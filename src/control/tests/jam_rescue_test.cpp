@@ -144,8 +144,10 @@ Plant ring_with_spur() {
 TEST(JamRescue, InADeadEndTheAgvAtTheTipLeadsOut) {
   // A stands at the tip (13) and must get out to 6; B, C and D behind it all want to go deeper
   // (13, 13, 12). Only A can lead: whoever else goes first pushes the others deeper in and
-  // fixes A in place. With the leader search A comes out in the first step of every period;
-  // without it (the period's random order alone) only when it happens to be drawn first.
+  // fixes A in place. With the leader search A leads in every period and keeps the lead: it
+  // comes out all the way (13 -> 12 -> 11 -> 10), instead of being pushed back to the tip in the
+  // second step by the next in the order; without the search (the period's random order alone)
+  // only when it happens to be drawn first.
   const Plant plant = ring_with_spur();
   const DistanceTable distances(plant);
   for (bool search : {true, false}) {
@@ -172,7 +174,7 @@ TEST(JamRescue, InADeadEndTheAgvAtTheTipLeadsOut) {
         ASSERT_EQ(count_step_violations(plant, now, next), 0);
         now = next;
       }
-      led_out += moves.nodes[0][0] == plant.index_of(12);
+      led_out += moves.nodes[0] == std::vector<int>{plant.index_of(12), plant.index_of(11), plant.index_of(10)};
     }
     if (search)
       EXPECT_EQ(led_out, 24);
