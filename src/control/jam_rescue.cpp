@@ -85,12 +85,12 @@ std::vector<int> JamRescue::lead_step(const std::vector<int>& at, const std::vec
   // order pushes it back in (docs/deadlocks.md).
   if (leader_search_) {
     const DistanceTable& d = *distances_;
+    const bool keeps = leader_ >= 0 && goals[leader_] == leader_goal_ &&
+                       std::find(led_order.begin(), led_order.end(), leader_) != led_order.end();
     std::vector<int> candidates;
-    if (leader_ >= 0 && std::find(led_order.begin(), led_order.end(), leader_) != led_order.end() &&
-        goals[leader_] == leader_goal_)
-      candidates.push_back(leader_);
+    if (keeps) candidates.push_back(leader_);
     for (int i : led_order)
-      if (i != leader_ || candidates.empty()) candidates.push_back(i);
+      if (!keeps || i != leader_) candidates.push_back(i);
     for (int leader : candidates) {
       if (goals[leader] < 0) continue;
       PibtController trial = pibt_;
