@@ -67,8 +67,13 @@ TEST(FaultTraps, OneBrokenAgvDoesNotStallTheRestOfTheFleet) {
       config.faults.scheduled_breakdowns.push_back({c.t, c.agv, 300});
       config.traffic.fault_traps = keep_out;
       // Routes past the drop-off also keep most AGVs clear of a trap (they leave the one-way
-      // lanes sooner), so the control run switches both off to show the bound can fail.
-      if (!keep_out) config.candidates.onward_past_dropoff = false;
+      // lanes sooner), and the jam rescue (which leads the stuck AGV at a dead end's tip out
+      // first) gets the trapped ones out again, so the control run switches all three off to
+      // show the bound can fail.
+      if (!keep_out) {
+        config.candidates.onward_past_dropoff = false;
+        config.traffic.rescue_after = 0;
+      }
       SolverOptions options;
       auto controller = make_controller(c.solver, options);
       const SimulationResult result = simulate(plant, *controller, config);
