@@ -1,6 +1,7 @@
 #include "solvers/greedy.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <numeric>
 
 namespace agvroute {
@@ -34,11 +35,26 @@ Assignment greedy_plan(const RoutingProblem& problem, GreedyTieBreak tie_break, 
     return count;
   };
   auto left = [&](int i) { return static_cast<int>(order[i].size()) - 1 - place[i]; };
+  // The lowest-numbered AGV with a conflict one side can resolve is found from a min-heap of
+  // AGVs that may have one (checked when they come to the top), so a step costs the conflicts
+  // it touches, not a scan of the fleet. Every AGV with such a conflict is queued: all are at
+  // the start, and a conflict appears only where an AGV moves onto a new route, which queues
+  // it and every AGV whose current route that one conflicts with (routes left only shrink).
+  std::vector<int> heap(n);
+  std::iota(heap.begin(), heap.end(), 0);  // ascending: already a min-heap
+  std::vector<char> queued(n, 1);
+  auto queue = [&](int i) {
+    if (queued[i]) return;
+    queued[i] = 1;
+    heap.push_back(i);
+    std::push_heap(heap.begin(), heap.end(), std::greater<>());
+  };
   while (true) {
     // A pair that both stay put cannot be resolved (the instance breaks the all-stay rule);
     // it is skipped, so the plan stays valid and the caller sees that it is infeasible.
     int first = -1, second = -1;
-    for (int i = 0; i < n && first < 0; ++i)
+    while (first < 0 && !heap.empty()) {
+      const int i = heap.front();
       for (const auto& c : problem.conflicts[var_of(i, plan[i])]) {
         const int k = problem.agv_of[c.var];
         if (var_of(k, plan[k]) == c.var && (left(i) > 0 || left(k) > 0) && (second < 0 || k < second)) {
@@ -46,6 +62,12 @@ Assignment greedy_plan(const RoutingProblem& problem, GreedyTieBreak tie_break, 
           second = k;
         }
       }
+      if (first < 0) {
+        std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+        heap.pop_back();
+        queued[i] = 0;
+      }
+    }
     if (first < 0) return plan;
     auto impact = [&](int i) { return left(i) == 0 ? n + 1 : conflicts_with(i, order[i][place[i] + 1]); };
     const int impact_first = impact(first), impact_second = impact(second);
@@ -62,6 +84,11 @@ Assignment greedy_plan(const RoutingProblem& problem, GreedyTieBreak tie_break, 
       yields = std::max(first, second);
     }
     plan[yields] = order[yields][++place[yields]];
+    queue(yields);
+    for (const auto& c : problem.conflicts[var_of(yields, plan[yields])]) {
+      const int k = problem.agv_of[c.var];
+      if (var_of(k, plan[k]) == c.var) queue(k);
+    }
   }
 }
 

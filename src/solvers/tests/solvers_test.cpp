@@ -83,6 +83,78 @@ TEST(Greedy, QueueBehindAStoppedAgvDoesNotJamTheOneAhead) {
   EXPECT_GE(movers, 2);
 }
 
+namespace {
+
+// greedy_plan as it was before its queue of AGVs with conflicts: each step scans the fleet
+// from AGV 0 for the first conflict (quadratic in the fleet). The oracle of the test below.
+Assignment scanning_greedy_plan(const RoutingProblem& problem, GreedyTieBreak tie_break, int& steps) {
+  const int n = problem.num_agvs();
+  std::vector<std::vector<int>> order(n);
+  for (int i = 0; i < n; ++i) {
+    const auto& routes = problem.routes[i];
+    std::vector<int>& o = order[i];
+    for (int j = 1; j < static_cast<int>(routes.size()); ++j) o.push_back(j);
+    std::stable_sort(o.begin(), o.end(), [&](int x, int y) {
+      if (routes[x].cost != routes[y].cost) return routes[x].cost < routes[y].cost;
+      return routes[x].nodes.size() > routes[y].nodes.size();
+    });
+    o.push_back(0);
+  }
+  std::vector<int> place(n, 0);
+  Assignment plan(n);
+  for (int i = 0; i < n; ++i) plan[i] = order[i][0];
+  auto var_of = [&](int i, int route) { return problem.group_begin[i] + route; };
+  auto on = [&](int var) { return var_of(problem.agv_of[var], plan[problem.agv_of[var]]) == var; };
+  auto left = [&](int i) { return static_cast<int>(order[i].size()) - 1 - place[i]; };
+  while (true) {
+    int first = -1, second = -1;
+    for (int i = 0; i < n && first < 0; ++i)
+      for (const auto& c : problem.conflicts[var_of(i, plan[i])]) {
+        const int k = problem.agv_of[c.var];
+        if (on(c.var) && (left(i) > 0 || left(k) > 0) && (second < 0 || k < second)) {
+          first = i;
+          second = k;
+        }
+      }
+    if (first < 0) return plan;
+    auto impact = [&](int i) {
+      if (left(i) == 0) return n + 1;
+      int count = 0;
+      for (const auto& c : problem.conflicts[var_of(i, order[i][place[i] + 1])]) count += on(c.var);
+      return count;
+    };
+    const int a = impact(first), b = impact(second);
+    int yields;
+    if (left(first) == 0) yields = second;
+    else if (left(second) == 0) yields = first;
+    else if (a != b) yields = a < b ? first : second;
+    else if (tie_break == GreedyTieBreak::more_routes_left_yields && left(first) != left(second))
+      yields = left(first) > left(second) ? first : second;
+    else yields = std::max(first, second);
+    plan[yields] = order[yields][++place[yields]];
+    ++steps;
+  }
+}
+
+}  // namespace
+
+TEST(Greedy, QueueOfConflictsGivesThePlanOfTheFleetScan) {
+  // The same plan, step for step, as scanning the fleet from AGV 0 for the first conflict:
+  // dense synthetic problems (many AGVs over few resources) and crowded plant problems.
+  const Plant plant = Plant::default_plant();
+  int steps = 0, busy = 0;
+  for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+    const RoutingProblem p = seed % 2 ? testkit::random_synthetic_problem(seed, 10 + seed % 50, 6, 8 + seed % 30)
+                                      : testkit::random_plant_problem(plant, seed, 6 + seed % 14, 3, 3);
+    for (const GreedyTieBreak tie : {GreedyTieBreak::more_routes_left_yields, GreedyTieBreak::higher_index_yields}) {
+      const int before = steps;
+      EXPECT_EQ(greedy_plan(p, tie), scanning_greedy_plan(p, tie, steps)) << "seed " << seed;
+      busy += steps - before >= 5;
+    }
+  }
+  EXPECT_GT(busy, 100);  // the instances do make AGVs yield, many times over
+}
+
 TEST(Exact, AgreesWithExhaustiveEnumeration) {
   const Plant plant = Plant::default_plant();
   int compared = 0;
