@@ -9,18 +9,27 @@ namespace agvroute {
 
 void ArcSurcharges::add(int arc, long weight) {
   if (weight <= 0) return;
-  if (extra_[arc] == 0) touched_.push_back(arc);
+  if (extra_[arc] == 0) {
+    touched_.push_back(arc);
+    weighted_[arc >> 6] |= std::uint64_t{1} << (arc & 63);
+  }
   extra_[arc] += weight;
 }
 
 void ArcSurcharges::raise_to(int arc, long weight) {
   if (weight <= extra_[arc]) return;
-  if (extra_[arc] == 0) touched_.push_back(arc);
+  if (extra_[arc] == 0) {
+    touched_.push_back(arc);
+    weighted_[arc >> 6] |= std::uint64_t{1} << (arc & 63);
+  }
   extra_[arc] = weight;
 }
 
 void ArcSurcharges::clear() {
-  for (int a : touched_) extra_[a] = 0;
+  for (int a : touched_) {
+    extra_[a] = 0;
+    weighted_[a >> 6] = 0;
+  }
   touched_.clear();
 }
 
@@ -28,22 +37,60 @@ namespace {
 
 // The heuristic's row: the plant's table (exact for unit arcs) or a WeightedRow (exact for arcs
 // of weight 1 + base(a)). An arc is tight when it lies on a shortest path by the row.
+// A WeightedRow is settled lazily, so the searches ask it only as much as they need:
+// at_most(v, limit) is the row's value if that is at most `limit` (else some larger number),
+// and lower_bound(v) what it knows without settling more (exact where known(v)).
+struct Hop {
+  int node, arc;
+};
 struct PlainRow {
-  const int* row;
+  static constexpr long kNone = DistanceTable::kUnreachable;
+  const Plant& plant;
+  DistanceTable::Row row;
+  int out_count(int v) const { return static_cast<int>(plant.out_arcs(v).size()); }
+  Hop out(int v, int k) const {
+    const int a = plant.out_arcs(v)[k];
+    return {plant.arc(a).to, a};
+  }
+  int in_count(int v) const { return static_cast<int>(plant.in_arcs(v).size()); }
+  Hop in(int v, int k) const {
+    const int a = plant.in_arcs(v)[k];
+    return {plant.arc(a).from, a};
+  }
   long operator[](int v) const { return row[v]; }
+  long at_most(int v, long) const { return row[v]; }
+  long lower_bound(int v) const { return row[v]; }
+  bool known(int) const { return true; }
   long base(int) const { return 0; }
-  bool unreachable(int v) const { return row[v] >= DistanceTable::kUnreachable; }
+  bool unreachable(int v) const { return row[v] >= kNone; }
 };
 struct WeightedRowView {
+  static constexpr long kNone = WeightedRow::kUnreachable;
   WeightedRow* row;
+  int out_count(int v) const { return row->out_end(v) - row->out_begin(v); }
+  Hop out(int v, int k) const {
+    const auto& h = row->out_hop(row->out_begin(v) + k);
+    return {h.node, h.arc};
+  }
+  int in_count(int v) const { return row->in_end(v) - row->in_begin(v); }
+  Hop in(int v, int k) const {
+    const auto& h = row->in_hop(row->in_begin(v) + k);
+    return {h.node, h.arc};
+  }
   long operator[](int v) const { return row->at(v); }
+  long at_most(int v, long limit) const { return row->at_most(v, limit); }
+  long lower_bound(int v) const { return row->lower_bound(v); }
+  bool known(int v) const { return row->known(v); }
   long base(int a) const { return row->base().extra(a); }
-  bool unreachable(int v) const { return row->at(v) >= WeightedRow::kUnreachable; }
+  bool unreachable(int v) const { return row->at(v) >= kNone; }
 };
 
+// f = g + the row's value at v, or with `lazy` only a lower bound of it (made exact, or
+// raised and queued again, when the item comes to the top).
 struct Item {
   long f, g;
   int v;
+  bool lazy = false;
 };
 // Lower priority first for std::push_heap: least f, then deepest (largest g), then lowest node.
 bool lower_priority(const Item& a, const Item& b) {
@@ -93,7 +140,7 @@ Scratch& scratch() {
 // node reached from its lowest-numbered predecessor on a shortest path), found in the table's
 // shortest-path DAG from `from` alone.
 template <class Row>
-GuidedPath dag_path(const Plant& plant, const Row& row, int from, int goal, int max_nodes, Scratch& s) {
+GuidedPath dag_path(const Row& row, int from, int goal, int max_nodes, Scratch& s) {
   GuidedPath result;
   result.length = row[from];
   s.stack.assign(1, {from, 0});
@@ -101,9 +148,11 @@ GuidedPath dag_path(const Plant& plant, const Row& row, int from, int goal, int 
   while (!s.stack.empty()) {  // marks the DAG: nodes on some shortest path from `from` to `goal`
     const int u = s.stack.back().first;
     s.stack.pop_back();
-    for (int a : plant.out_arcs(u)) {
-      const int w = plant.arc(a).to;
-      if (row[w] == row[u] - 1 - row.base(a) && s.seen[w] != s.now) {
+    for (int k = 0, m = row.out_count(u); k < m; ++k) {
+      const auto [w, a] = row.out(u, k);
+      if (s.seen[w] == s.now) continue;
+      const long want = row[u] - 1 - row.base(a);
+      if (want >= 0 && row.at_most(w, want) == want) {
         s.seen[w] = s.now;
         s.stack.push_back({w, 0});
       }
@@ -113,8 +162,8 @@ GuidedPath dag_path(const Plant& plant, const Row& row, int from, int goal, int 
   for (int w = goal; w != from;) {
     nodes.push_back(w);
     int pred = -1;  // least distance from `from` (the largest row value), then the lowest number
-    for (int a : plant.in_arcs(w)) {
-      const int u = plant.arc(a).from;
+    for (int k = 0, m = row.in_count(w); k < m; ++k) {
+      const auto [u, a] = row.in(w, k);
       if (s.seen[u] == s.now && row[u] == row[w] + 1 + row.base(a) &&
           (pred < 0 || std::pair(-row[u], u) < std::pair(-row[pred], pred)))
         pred = u;
@@ -144,7 +193,7 @@ GuidedPath search(const Plant& plant, const Row& row, int from, int goal, const 
   if (!any_dear && max_nodes <= 0) return {row[from], {}};
   Scratch& s = scratch();
   s.begin(plant.num_nodes(), session);
-  if (!any_dear) return dag_path(plant, row, from, goal, max_nodes, s);
+  if (!any_dear) return dag_path(row, from, goal, max_nodes, s);
   const int n = plant.num_nodes();  // heap items v >= n: reach the goal from v - n at its known distance
   // A node is clean when some shortest path from it (by the table) takes no dearer arc: then
   // the table's distance is exact from there. Nodes closer to the goal than every dearer arc's
@@ -162,14 +211,14 @@ GuidedPath search(const Plant& plant, const Row& row, int from, int goal, const 
     s.stack.assign(1, {v, 0});
     while (!s.stack.empty()) {
       auto& [u, k] = s.stack.back();
-      const std::vector<int>& out = plant.out_arcs(u);
-      if (k == static_cast<int>(out.size())) {
+      if (k == row.out_count(u)) {
         s.stack.pop_back();  // stays judged not clean
         continue;
       }
-      const int a = out[k++];
-      const int w = plant.arc(a).to;
-      if (row[w] != row[u] - 1 - row.base(a) || extra.extra(a) > row.base(a)) continue;
+      const auto [w, a] = row.out(u, k++);
+      if (extra.extra(a) > row.base(a)) continue;
+      const long want = row[u] - 1 - row.base(a);
+      if (want < 0 || row.at_most(w, want) != want) continue;
       const bool w_clean = plainly_clean(w) || (s.judged[w] == s.memo && s.clean[w]);
       if (w_clean) {
         s.next[u] = w;
@@ -185,6 +234,18 @@ GuidedPath search(const Plant& plant, const Row& row, int from, int goal, const 
       s.judged[w] = s.memo;
       s.clean[w] = 0;
       s.stack.push_back({w, 0});
+    }
+    return false;
+  };
+  // A lazy item at the top: exact if the row's value is its bound; else queued again with the
+  // bound the row now gives (larger), unless the node cannot reach the goal.
+  auto exact_item = [&](const Item& item) {
+    const long h = item.f - item.g;
+    if (row.at_most(item.v, h) <= h) return true;
+    const long raised = row.lower_bound(item.v);
+    if (raised < Row::kNone) {
+      s.heap.push_back({item.g + raised, item.g, item.v, !row.known(item.v)});
+      std::push_heap(s.heap.begin(), s.heap.end(), lower_priority);
     }
     return false;
   };
@@ -204,6 +265,7 @@ GuidedPath search(const Plant& plant, const Row& row, int from, int goal, const 
     }
     const int v = item.v;
     if (s.settled[v] == s.now || item.g != s.g[v]) continue;
+    if (item.lazy && !exact_item(item)) continue;
     s.settled[v] = s.now;
     if (max_nodes > 0 && v == goal) {  // a path is wanted: settle every node with f <= L, below
       end = v;
@@ -219,15 +281,17 @@ GuidedPath search(const Plant& plant, const Row& row, int from, int goal, const 
       s.heap.push_back({item.g + s.known[v], item.g + s.known[v], v + n});
       std::push_heap(s.heap.begin(), s.heap.end(), lower_priority);
     }
-    for (int a : plant.out_arcs(v)) {
-      const int w = plant.arc(a).to;
-      if (row.unreachable(w) || s.settled[w] == s.now) continue;
+    for (int k = 0, m = row.out_count(v); k < m; ++k) {
+      const auto [w, a] = row.out(v, k);
+      if (s.settled[w] == s.now) continue;
+      const long h = row.lower_bound(w);
+      if (h >= Row::kNone) continue;
       const long ng = item.g + 1 + extra.extra(a);
       if (s.seen[w] != s.now || ng < s.g[w]) {
         s.seen[w] = s.now;
         s.g[w] = ng;
         s.via[w] = v;
-        s.heap.push_back({ng + row[w], ng, w});
+        s.heap.push_back({ng + h, ng, w, !row.known(w)});
         std::push_heap(s.heap.begin(), s.heap.end(), lower_priority);
       }
     }
@@ -250,16 +314,19 @@ GuidedPath search(const Plant& plant, const Row& row, int from, int goal, const 
     s.heap.pop_back();
     const int v = item.v;
     if (s.settled[v] == s.now || item.g != s.g[v]) continue;
+    if (item.lazy && !exact_item(item)) continue;
     s.settled[v] = s.now;
-    for (int a : plant.out_arcs(v)) {
-      const int w = plant.arc(a).to;
-      if (row.unreachable(w) || s.settled[w] == s.now) continue;
+    for (int k = 0, m = row.out_count(v); k < m; ++k) {
+      const auto [w, a] = row.out(v, k);
+      if (s.settled[w] == s.now) continue;
       const long ng = item.g + 1 + extra.extra(a);
-      if (ng + row[w] > L) continue;
+      if (ng > L) continue;
+      const long h = row.at_most(w, L - ng);
+      if (h > L - ng) continue;
       if (s.seen[w] != s.now || ng < s.g[w]) {
         s.seen[w] = s.now;
         s.g[w] = ng;
-        s.heap.push_back({ng + row[w], ng, w});
+        s.heap.push_back({ng + h, ng, w});
         std::push_heap(s.heap.begin(), s.heap.end(), lower_priority);
       }
     }
@@ -268,8 +335,8 @@ GuidedPath search(const Plant& plant, const Row& row, int from, int goal, const 
   for (int w = goal; w != from;) {
     nodes.push_back(w);
     int pred = -1;
-    for (int a : plant.in_arcs(w)) {
-      const int u = plant.arc(a).from;
+    for (int k = 0, m = row.in_count(w); k < m; ++k) {
+      const auto [u, a] = row.in(w, k);
       if (s.settled[u] != s.now || s.g[u] + 1 + extra.extra(a) != s.g[w]) continue;
       if (pred < 0 || std::pair(s.g[u], u) < std::pair(s.g[pred], pred)) pred = u;
     }
@@ -285,14 +352,14 @@ GuidedPath search(const Plant& plant, const Row& row, int from, int goal, const 
 
 GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distances, int from, int goal,
                                 const ArcSurcharges& extra, int max_nodes) {
-  return search(plant, PlainRow{distances.row(goal)}, from, goal, extra, max_nodes, false);
+  return search(plant, PlainRow{plant, distances.row(goal)}, from, goal, extra, max_nodes, false);
 }
 
 std::vector<long> guided_distances(const Plant& plant, const DistanceTable& distances, const std::vector<int>& from,
                                    int goal, const ArcSurcharges& extra) {
   std::vector<long> out;
   for (std::size_t k = 0; k < from.size(); ++k)
-    out.push_back(search(plant, PlainRow{distances.row(goal)}, from[k], goal, extra, 0, k > 0).length);
+    out.push_back(search(plant, PlainRow{plant, distances.row(goal)}, from[k], goal, extra, 0, k > 0).length);
   return out;
 }
 
@@ -329,13 +396,15 @@ double manhattan(const Node& a, const Node& b) { return std::abs(a.x - b.x) + st
 WeightedRow::WeightedRow(const Plant& plant) : plant_(plant) {
   const int n = plant.num_nodes();
   in_begin_.assign(1, 0);
+  out_begin_.assign(1, 0);
   for (int v = 0; v < n; ++v) {
     for (int a : plant.in_arcs(v)) {
-      in_from_.push_back(plant.arc(a).from);
-      in_arc_.push_back(a);
+      in_.push_back({plant.arc(a).from, a});
       reach_ = std::max(reach_, manhattan(plant.node(plant.arc(a).from), plant.node(v)));
     }
-    in_begin_.push_back(static_cast<int>(in_from_.size()));
+    in_begin_.push_back(static_cast<int>(in_.size()));
+    for (int a : plant.out_arcs(v)) out_.push_back({plant.arc(a).to, a});
+    out_begin_.push_back(static_cast<int>(out_.size()));
     xy_.push_back(plant.node(v).x);
     xy_.push_back(plant.node(v).y);
   }
@@ -367,6 +436,7 @@ void WeightedRow::compute(int goal, const ArcSurcharges& base, int toward) {
     ty_ = plant_.node(toward).y;
   }
   key_ = bound(goal);
+  exhausted_ = false;
   cursor_ = 0;
   row_[goal] = 0;
   seen_[goal] = now_;
@@ -391,8 +461,8 @@ bool WeightedRow::settle_next() {
       seen_[v] = now_ + 1;
       const long dv = row_[v];
       for (int k = in_begin_[v]; k < in_begin_[v + 1]; ++k) {
-        const int u = in_from_[k];
-        const long nd = dv + 1 + base_->extra(in_arc_[k]);
+        const int u = in_[k].node;
+        const long nd = dv + 1 + base_->extra(in_[k].arc);
         if (seen_[u] == now_ + 1 || (seen_[u] == now_ && nd >= row_[u])) continue;
         row_[u] = nd;
         seen_[u] = now_;
@@ -415,7 +485,10 @@ bool WeightedRow::settle_next() {
         break;
       }
     if (!far_.empty() && (next < 0 || far_.front().first < next)) next = far_.front().first;
-    if (next < 0) return false;
+    if (next < 0) {
+      exhausted_ = true;
+      return false;
+    }
     key_ = next;
   }
 }
@@ -424,6 +497,21 @@ long WeightedRow::at(int node) {
   while (seen_[node] != now_ + 1)
     if (!settle_next()) return kUnreachable;
   return row_[node];
+}
+
+long WeightedRow::at_most(int node, long limit) {
+  const long b = bound(node);
+  while (seen_[node] != now_ + 1) {
+    if (key_ > limit + b) return limit + 1;  // its distance is at least key_ - b
+    if (!settle_next()) return kUnreachable;
+  }
+  return row_[node];
+}
+
+long WeightedRow::lower_bound(int node) const {
+  if (seen_[node] == now_ + 1) return row_[node];
+  if (exhausted_) return kUnreachable;
+  return std::max(0L, key_ - bound(node));
 }
 
 }  // namespace agvroute

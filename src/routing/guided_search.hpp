@@ -16,6 +16,7 @@
 // detour region round the closures: route 1 is a walk down the row and d* a look-up.
 // Each thread keeps its own scratch arrays, reset by generation stamps, so a search costs what
 // it visits, not the size of the plant.
+#include <cstdint>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -24,18 +25,20 @@
 
 namespace agvroute {
 
-// Extra weight per arc, kept sparse: only the arcs that carry some are listed.
+// Extra weight per arc, kept sparse: only the arcs that carry some are listed. A bit per arc
+// says which do, so that the searches' look-ups of the many arcs without any stay in cache.
 class ArcSurcharges {
  public:
-  explicit ArcSurcharges(int num_arcs) : extra_(num_arcs, 0) {}
+  explicit ArcSurcharges(int num_arcs) : extra_(num_arcs, 0), weighted_((num_arcs + 63) / 64, 0) {}
   void add(int arc, long weight);
   void raise_to(int arc, long weight);  // extra(arc) = max(extra(arc), weight)
-  long extra(int arc) const { return extra_[arc]; }
+  long extra(int arc) const { return (weighted_[arc >> 6] >> (arc & 63) & 1) != 0 ? extra_[arc] : 0; }
   const std::vector<int>& arcs() const { return touched_; }  // arcs with extra > 0, in order of first weight
   void clear();
 
  private:
   std::vector<long> extra_;
+  std::vector<std::uint64_t> weighted_;  // bit a: extra_[a] > 0
   std::vector<int> touched_;
 };
 
@@ -51,7 +54,24 @@ class WeightedRow {
   explicit WeightedRow(const Plant& plant);
   void compute(int goal, const ArcSurcharges& base, int toward = -1);  // starts the row over
   long at(int node);  // the distance to the goal, kUnreachable if there is no way
+  // at(node) if that is at most `limit`, else a number above `limit`; settles only as far as
+  // it takes to tell.
+  long at_most(int node, long limit);
+  // A lower bound of at(node) from what is settled so far (exact where known(node)).
+  long lower_bound(int node) const;
+  bool known(int node) const { return seen_[node] == now_ + 1; }
   int goal() const { return goal_; }
+  // The plant's arcs, flat (the searches walk these instead of the plant's lists): an in-arc's
+  // node is its tail, an out-arc's its head.
+  struct Hop {
+    int node, arc;
+  };
+  int in_begin(int v) const { return in_begin_[v]; }
+  int in_end(int v) const { return in_begin_[v + 1]; }
+  const Hop& in_hop(int k) const { return in_[k]; }
+  int out_begin(int v) const { return out_begin_[v]; }
+  int out_end(int v) const { return out_begin_[v + 1]; }
+  const Hop& out_hop(int k) const { return out_[k]; }
   const ArcSurcharges& base() const { return *base_; }
 
  private:
@@ -60,7 +80,8 @@ class WeightedRow {
   const Plant& plant_;
   double reach_ = 1;  // the longest arc, in coordinate units (|dx| + |dy|)
   double scale_ = 1, tx_ = 0, ty_ = 0;  // bound = (|x - tx| + |y - ty|) * scale
-  std::vector<int> in_begin_, in_from_, in_arc_;  // the plant's in-arcs, flat: [in_begin_[v], in_begin_[v + 1])
+  std::vector<int> in_begin_, out_begin_;  // in_[in_begin_[v] .. in_begin_[v + 1]), likewise out_
+  std::vector<Hop> in_, out_;
   std::vector<double> xy_;  // node coordinates, x then y
   int goal_ = -1, toward_ = -1;
   const ArcSurcharges* base_ = nullptr;
@@ -69,7 +90,8 @@ class WeightedRow {
   unsigned now_ = 0;
   std::vector<std::vector<int>> buckets_;  // [key % size], key = distance + bound
   std::vector<std::pair<long, int>> far_;  // (key, node), a heap
-  long key_ = 0;
+  long key_ = 0;  // every node not yet settled has distance + bound >= key_
+  bool exhausted_ = false;  // every node that can reach the goal is settled
   std::size_t cursor_ = 0;
 };
 

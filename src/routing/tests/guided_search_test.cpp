@@ -207,6 +207,45 @@ TEST(WeightedRow, IsTheDistanceUnderTheClosedArcs) {
   }
 }
 
+// What the searches ask a row for, to settle no more of it than they need: at_most(v, limit)
+// is the distance where that is at most `limit` and something above `limit` otherwise, and
+// lower_bound(v) never exceeds the distance (exact once known(v)), whatever was asked before.
+TEST(WeightedRow, AtMostAndLowerBoundAnswerWithoutSettlingTheRow) {
+  int above = 0, partial = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Plant plant = random_plant(seed + 40, seed % 2 ? 0.4 : 0.0);
+    Rng rng(seed);
+    WeightedRow row(plant), reference(plant);
+    for (int round = 0; round < 10; ++round) {
+      ArcSurcharges base(plant.num_arcs());
+      std::vector<long> dense(plant.num_arcs(), 0);
+      random_closures(plant, rng, static_cast<int>(rng.below(15)), base, dense);
+      const int goal = static_cast<int>(rng.below(plant.num_nodes()));
+      const int toward = static_cast<int>(rng.below(plant.num_nodes()));
+      row.compute(goal, base, toward);
+      reference.compute(goal, base);
+      for (int q = 0; q < 3 * plant.num_nodes(); ++q) {
+        const int v = static_cast<int>(rng.below(plant.num_nodes()));
+        const long exact = reference.at(v);
+        const long lower = row.lower_bound(v);
+        ASSERT_LE(lower, exact) << "seed " << seed << " round " << round << " node " << v;
+        if (row.known(v)) ASSERT_EQ(lower, exact);
+        partial += !row.known(v);
+        const long limit = static_cast<long>(rng.below(60));
+        const long got = row.at_most(v, limit);
+        if (exact <= limit) {
+          ASSERT_EQ(got, exact) << "seed " << seed << " node " << v << " limit " << limit;
+        } else {
+          ASSERT_GT(got, limit) << "seed " << seed << " node " << v << " limit " << limit;
+          ++above;
+        }
+      }
+    }
+  }
+  EXPECT_GT(above, 100);
+  EXPECT_GT(partial, 100);  // questions asked of a row not yet settled there
+}
+
 // Guided by the row under the closed arcs, the searches return what they return guided by the
 // plant's table: the same paths (Dijkstra's tie-break) and the same distances, also when the
 // searches add weight beyond the row's (the penalty method's penalised arcs).
