@@ -386,14 +386,17 @@ int Plant::arc_between(int u, int v) const {
 
 struct DistanceTable::Storage {
   std::mutex mutex;
-  std::vector<std::unique_ptr<int[]>> rows;
+  std::vector<std::unique_ptr<std::uint16_t[]>> narrow_rows;
+  std::vector<std::unique_ptr<int[]>> wide_rows;
+  std::vector<int> dist, queue;  // the search's scratch, reused under the mutex
 };
 
 DistanceTable::DistanceTable(const Plant& plant)
     : num_nodes_(plant.num_nodes()),
+      narrow_(plant.num_nodes() < kNarrowUnreachable),
       in_begin_(plant.num_nodes() + 1, 0),
       station_(plant.num_nodes(), false),
-      row_(new std::atomic<const int*>[plant.num_nodes()]),
+      row_(new std::atomic<const void*>[plant.num_nodes()]),
       storage_(std::make_unique<Storage>()) {
   for (int v = 0; v < num_nodes_; ++v) {
     in_begin_[v + 1] = in_begin_[v] + static_cast<int>(plant.in_arcs(v).size());
@@ -407,13 +410,13 @@ DistanceTable::DistanceTable(const Plant& plant)
 
 DistanceTable::~DistanceTable() = default;
 
-const int* DistanceTable::fill(int goal) const {
+const void* DistanceTable::fill(int goal) const {
   std::lock_guard lock(storage_->mutex);
-  if (const int* done = row_[goal].load(std::memory_order_acquire)) return done;  // filled meanwhile
-  auto dist = std::make_unique<int[]>(num_nodes_);
-  std::fill(dist.get(), dist.get() + num_nodes_, kUnreachable);
-  std::vector<int> queue{goal};
-  queue.reserve(num_nodes_);
+  if (const void* done = row_[goal].load(std::memory_order_acquire)) return done;  // filled meanwhile
+  std::vector<int>& dist = storage_->dist;
+  std::vector<int>& queue = storage_->queue;
+  dist.assign(num_nodes_, kUnreachable);
+  queue.assign(1, goal);
   dist[goal] = 0;
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const int v = queue[head];
@@ -425,15 +428,26 @@ const int* DistanceTable::fill(int goal) const {
       }
     }
   }
-  const int* row = dist.get();
-  storage_->rows.push_back(std::move(dist));
+  const void* row = nullptr;
+  if (narrow_) {  // every distance is below num_nodes_ < kNarrowUnreachable
+    auto narrow = std::make_unique<std::uint16_t[]>(num_nodes_);
+    for (int v = 0; v < num_nodes_; ++v)
+      narrow[v] = dist[v] == kUnreachable ? kNarrowUnreachable : static_cast<std::uint16_t>(dist[v]);
+    row = narrow.get();
+    storage_->narrow_rows.push_back(std::move(narrow));
+  } else {
+    auto wide = std::make_unique<int[]>(num_nodes_);
+    std::copy(dist.begin(), dist.end(), wide.get());
+    row = wide.get();
+    storage_->wide_rows.push_back(std::move(wide));
+  }
   row_[goal].store(row, std::memory_order_release);
   return row;
 }
 
 int DistanceTable::rows_filled() const {
   std::lock_guard lock(storage_->mutex);
-  return static_cast<int>(storage_->rows.size());
+  return static_cast<int>(storage_->narrow_rows.size() + storage_->wide_rows.size());
 }
 
 }  // namespace agvroute

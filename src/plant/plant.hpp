@@ -18,6 +18,7 @@
 // Limits: at most kMaxNodes nodes after subdivision (checked before any is made), coordinates
 // finite with magnitude at most 1e9 m.
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -121,25 +122,44 @@ class DistanceTable {
   DistanceTable& operator=(const DistanceTable&) = delete;
 
   static constexpr int kUnreachable = 1 << 29;
+  // One goal's row: row[v] is the distance from v, kUnreachable if there is no path. A plant of
+  // fewer than 65,535 nodes has every distance below 65,535, so its rows are kept in 2 bytes
+  // a node (half the memory of a fleet's goals on a large plant); larger plants get 4.
+  class Row {
+   public:
+    Row(const std::uint16_t* narrow, const int* wide) : narrow_(narrow), wide_(wide) {}
+    int operator[](int v) const {
+      if (narrow_ == nullptr) return wide_[v];
+      return narrow_[v] == kNarrowUnreachable ? kUnreachable : narrow_[v];
+    }
+
+   private:
+    const std::uint16_t* narrow_;
+    const int* wide_;
+  };
+  static constexpr std::uint16_t kNarrowUnreachable = 0xffff;
+
   // Distance from node `from` to node `goal` (node indices), kUnreachable if there is no path.
   int distance(int from, int goal) const { return row(goal)[from]; }
   int to_station(int from, int station) const { return distance(from, station); }  // the older name
   bool is_station(int node) const { return station_[node]; }
-  // The whole row of a goal: row(goal)[v] is the distance from v.
-  const int* row(int goal) const {
-    const int* r = row_[goal].load(std::memory_order_acquire);
-    return r != nullptr ? r : fill(goal);
+  // The whole row of a goal.
+  Row row(int goal) const {
+    const void* r = row_[goal].load(std::memory_order_acquire);
+    if (r == nullptr) r = fill(goal);
+    return narrow_ ? Row(static_cast<const std::uint16_t*>(r), nullptr) : Row(nullptr, static_cast<const int*>(r));
   }
   // Rows made so far.
   int rows_filled() const;
 
  private:
-  const int* fill(int goal) const;
+  const void* fill(int goal) const;
 
   int num_nodes_ = 0;
+  bool narrow_ = false;
   std::vector<int> in_begin_, in_from_;  // reverse adjacency, compressed
   std::vector<bool> station_;
-  std::unique_ptr<std::atomic<const int*>[]> row_;  // null until filled
+  std::unique_ptr<std::atomic<const void*>[]> row_;  // null until filled
   struct Storage;                                    // the rows, and the mutex filling them
   std::unique_ptr<Storage> storage_;
 };

@@ -274,6 +274,28 @@ TEST(DistanceTable, FillsRowsLazilyAndAnswersForAnyGoal) {
   EXPECT_EQ(lazy.is_station(far), plant.node(far).station);
 }
 
+// Rows are 2 bytes a node below 65,535 nodes and 4 above; both give every distance (above
+// 65,535 on the large plant), and kUnreachable where there is no path.
+TEST(DistanceTable, NarrowAndWideRowsGiveTheSameDistances) {
+  for (const int n : {1000, 70000}) {  // a one-way ring 0 -> 1 -> ... -> n-1 -> 0, and a spur n -> 0
+    nlohmann::json doc = {{"nodes", nlohmann::json::array()}, {"edges", nlohmann::json::array()}};
+    for (int v = 0; v <= n; ++v) doc["nodes"].push_back({{"id", v}, {"x", v}, {"y", 0}, {"station", v == 0 || v == n - 1}});
+    for (int v = 0; v + 1 < n; ++v) doc["edges"].push_back({{"from", v}, {"to", v + 1}});
+    doc["edges"].push_back({{"from", n - 1}, {"to", 0}});
+    doc["edges"].push_back({{"from", n}, {"to", 0}});
+    const Plant plant = Plant::from_json(doc, "ring");
+    const DistanceTable table(plant);
+    auto d = [&](int from, int to) { return table.distance(plant.index_of(from), plant.index_of(to)); };
+    EXPECT_EQ(d(0, n - 1), n - 1) << n;
+    EXPECT_EQ(d(n / 2, n - 1), n - 1 - n / 2) << n;
+    EXPECT_EQ(d(n - 1, 0), 1) << n;
+    EXPECT_EQ(d(1, 0), n - 1) << n;
+    EXPECT_EQ(d(n, n - 1), n) << n;
+    EXPECT_EQ(d(0, n), DistanceTable::kUnreachable) << n;
+    EXPECT_EQ(d(0, 0), 0) << n;
+  }
+}
+
 TEST(DistanceTable, ConcurrentFirstQueriesAgree) {
   const Plant plant = Plant::default_plant();
   const DistanceTable shared(plant), alone(plant);
