@@ -165,6 +165,28 @@ nlohmann::json summary_json(const SimulationResult& r) {
           {"problem_size", {{"mean", mean_size}, {"max", max_size}}},
           {"solve_ms",
            {{"mean", mean}, {"p50", percentile(r.solve_ms, 0.5)}, {"p99", percentile(r.solve_ms, 0.99)}, {"max", max_ms}}}};
+  // The settings that shape the run beyond the solver, so that summary.json says how to rerun it.
+  const CandidateOptions& c = r.config.candidates;
+  const TrafficPolicyOptions& t = r.config.traffic;
+  summary["settings"] = {
+      {"objective", c.objective == Objective::paper ? "paper" : "deadlock-aware"},
+      {"onward_past_pickup", c.onward_past_pickup},
+      {"onward_past_dropoff", c.onward_past_dropoff},
+      {"evasion_routes", c.evasion_routes},
+      {"aging", c.aging},
+      {"priority_weight", c.priority},
+      {"traffic_blocks", t.traffic_blocks},
+      {"corridor_flow", t.corridor_flow},
+      {"dead_end_stack", t.dead_end_stack},
+      {"sidings", t.sidings},
+      {"rescue_after", t.rescue_after},
+      {"rescue_hold", t.rescue_hold},
+      {"pibt_candidates", t.pibt_candidates},
+      {"fault_traps", t.fault_traps},
+      {"deadlock_wait", r.config.deadlock_wait},
+      {"dispatch", r.config.dispatch == TaskDispatch::assignment ? "assignment" : "first-come"},
+      {"dispatch_lookahead", r.config.dispatch_lookahead},
+      {"speed_mps", r.config.speed_mps}};
   if (!r.faults_summary.is_null()) summary["faults"] = r.faults_summary;
   return summary;
 }

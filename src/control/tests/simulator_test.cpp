@@ -126,3 +126,24 @@ TEST(Simulator, GreedyTieBreakKeepsTheFleetMovingWhereTheLiteralReadingJams) {
   EXPECT_LE(worst_ours, 10);
   EXPECT_GT(worst_literal, 3 * worst_ours);
 }
+
+TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
+  const Plant plant = Plant::default_plant();
+  auto controller = make_controller("greedy", {});
+  SimulationConfig config;
+  config.agvs = 4;
+  config.iterations = 3;
+  config.traffic.corridor_flow = false;
+  config.traffic.rescue_after = 7;
+  config.candidates.onward_past_dropoff = false;
+  config.dispatch = TaskDispatch::assignment;
+  const auto summary = nlohmann::json::parse(summary_json(simulate(plant, *controller, config)).dump());
+  const auto& settings = summary.at("settings");
+  EXPECT_EQ(settings.at("corridor_flow"), false);
+  EXPECT_EQ(settings.at("traffic_blocks"), true);
+  EXPECT_EQ(settings.at("rescue_after"), 7);
+  EXPECT_EQ(settings.at("onward_past_dropoff"), false);
+  EXPECT_EQ(settings.at("onward_past_pickup"), true);
+  EXPECT_EQ(settings.at("dispatch"), "assignment");
+  EXPECT_EQ(settings.at("objective"), "deadlock-aware");
+}
