@@ -71,30 +71,7 @@ void add_bench_robustness_command(CLI::App& app) {
       ->check(CLI::IsMember({"movingai", "rhcr-grid", "rhcr-map", "opentcs", "json"}));
   cmd->add_option("--stall-bound", flags->config.stall_bound, "periods of stall that count a run as stalled")
       ->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--rescue-after", sim.traffic.rescue_after,
-                  "periods an AGV with a task may stand before PIBT leads it out (0: off)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
-  cmd->add_option("--rescue-hold", sim.traffic.rescue_hold, "periods a rescued AGV stays led by PIBT")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
-  cmd->add_option("--traffic-blocks", sim.traffic.traffic_blocks, "one-direction blocks and last-in-first-out dead ends")
-      ->capture_default_str();
-  cmd->add_option("--corridor-flow", sim.traffic.corridor_flow, "one direction at a time on single-lane corridors")
-      ->capture_default_str();
-  cmd->add_option("--sidings", sim.traffic.sidings, "siding routes and the yield rule")->capture_default_str();
-  cmd->add_option("--onward-past-pickup", sim.candidates.onward_past_pickup,
-                  "routes that reach the pick-up go on towards the drop-off")
-      ->capture_default_str();
-  cmd->add_option("--onward-past-dropoff", sim.candidates.onward_past_dropoff,
-                  "a loaded AGV's next task is reserved; routes that reach the drop-off go on towards its pick-up")
-      ->capture_default_str();
-  add_choice_option(*cmd, "--dispatch", sim.dispatch,
-                    {{"first-come", TaskDispatch::first_come}, {"assignment", TaskDispatch::assignment}},
-                    "first-come or assignment (every solver and PIBT)", "first-come");
-  cmd->add_option("--dispatch-lookahead", sim.dispatch_lookahead, "assignment: open tasks beyond one per AGV asking")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
-  cmd->add_option("--pibt-candidates", sim.traffic.pibt_candidates,
-                  "PIBT's plan for the period as one more candidate route per AGV")
-      ->capture_default_str();
+  add_policy_options(*cmd, sim);
   cmd->add_option("--runs-csv", flags->config.runs_csv, "write one row per run to this CSV file");
   add_solver_options(*cmd, flags->config.solver_options);
   cmd->callback([flags] { run_robustness(*flags); });
