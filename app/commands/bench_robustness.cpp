@@ -55,6 +55,7 @@ void add_bench_robustness_command(CLI::App& app) {
   SimulationConfig& sim = flags->config.simulation;
   sim.iterations = 200;
   sim.seed = 1;
+  sim.settle_periods = 10;
   flags->config.solver_options.reads = 20;
   CLI::App* cmd = app.get_subcommand("bench")->add_subcommand(
       "robustness", "every solver over generated plants of every family, the repo's plants and maps, against PIBT");
@@ -71,6 +72,10 @@ void add_bench_robustness_command(CLI::App& app) {
       ->check(CLI::IsMember({"movingai", "rhcr-grid", "rhcr-map", "opentcs", "json"}));
   cmd->add_option("--stall-bound", flags->config.stall_bound, "periods of stall that count a run as stalled")
       ->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--settle-periods", sim.settle_periods,
+                  "periods a run goes on after its end, until the deadlocks it detected are resolved "
+                  "(tasks and stalls count only the measured periods)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   add_policy_options(*cmd, sim);
   cmd->add_option("--runs-csv", flags->config.runs_csv, "write one row per run to this CSV file");
   add_solver_options(*cmd, flags->config.solver_options);

@@ -49,6 +49,12 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
   cmd.add_option("--pibt-candidates", config.traffic.pibt_candidates,
                  "deadlock-aware: PIBT's plan for the period as one more candidate route per AGV")
       ->capture_default_str();
+  add_choice_option(cmd, "--parking", config.traffic.parking,
+                    {{"marked", ParkingMode::marked}, {"auto", ParkingMode::automatic}, {"off", ParkingMode::off}},
+                    "deadlock-aware: idle AGVs go to parking places: marked (the plant's \"parking\" nodes), "
+                    "auto (those, else every non-station node that blocks nobody's only way) or off "
+                    "(control/parking.hpp)",
+                    "marked");
   cmd.add_option("--aging", config.candidates.aging, "deadlock-aware: weight added per stalled period")
       ->capture_default_str()->check(finite_number(0, 1e6));
   cmd.add_option("--priority-weight", config.candidates.priority,

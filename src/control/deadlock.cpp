@@ -70,15 +70,17 @@ std::vector<int> DeadlockTracker::update(const std::vector<int>& waits_for, cons
     if (episode < 0) {
       episode = static_cast<int>(merged_count_.size());
       merged_count_.push_back(1);
+      measured_count_.push_back(measuring_ ? 1 : 0);
       started_.push_back(updates_);
       continued.push_back(false);
-      ++detected_;
+      detected_ += measuring_;
     }
     for (int i : members) {
       const int old = episode_of_[i];
       if (old >= 0 && old != episode && merged_count_[old] > 0) {  // two deadlocks became one
         merged_count_[episode] += merged_count_[old];
-        merged_count_[old] = 0;
+        measured_count_[episode] += measured_count_[old];
+        merged_count_[old] = measured_count_[old] = 0;
         started_[episode] = std::min(started_[episode], started_[old]);
       }
       next_episode[i] = episode;
@@ -87,8 +89,8 @@ std::vector<int> DeadlockTracker::update(const std::vector<int>& waits_for, cons
   }
   for (int e = 0; e < static_cast<int>(merged_count_.size()); ++e)
     if (!continued[e] && merged_count_[e] > 0) {
-      resolved_ += merged_count_[e];
-      merged_count_[e] = 0;
+      resolved_ += measured_count_[e];
+      merged_count_[e] = measured_count_[e] = 0;
     }
   episode_of_ = std::move(next_episode);
   ++updates_;
@@ -101,8 +103,12 @@ std::vector<int> DeadlockTracker::update(const std::vector<int>& waits_for, cons
 int DeadlockTracker::oldest_open() const {
   int oldest = 0;
   for (std::size_t e = 0; e < merged_count_.size(); ++e)
-    if (merged_count_[e] > 0) oldest = std::max(oldest, updates_ - started_[e]);
+    if (measured_count_[e] > 0) oldest = std::max(oldest, updates_ - started_[e]);
   return oldest;
+}
+
+bool DeadlockTracker::open_measured() const {
+  return std::any_of(measured_count_.begin(), measured_count_.end(), [](int count) { return count > 0; });
 }
 
 }  // namespace agvroute

@@ -12,6 +12,11 @@
 // Deadlocked AGVs linked through the graph form one deadlock. A deadlock is *detected* in
 // the first period it appears (a group that overlaps an open one continues it), and
 // *resolved* in the first period in which none of its AGVs is deadlocked any more.
+//
+// A run that ends is censored: a deadlock detected in its last periods has had no time to be
+// resolved. After close_measurement() the tracker goes on following the deadlocks detected
+// so far (the *measured* ones) but counts no new ones; the simulator runs settling periods
+// until every measured deadlock is resolved or a bound passes (SimulationConfig::settle_periods).
 #include <vector>
 
 #include "control/fleet_snapshot.hpp"
@@ -37,13 +42,19 @@ class DeadlockTracker {
   // Periods the oldest deadlock still open has lasted (0: none open). A deadlock open when a
   // run ends is not a jam if it is younger than the stall bound: the rescue acts on stalls.
   int oldest_open() const;
+  // From now on, detected() and resolved() count only the deadlocks detected so far, and
+  // oldest_open() looks only at those; open_measured() says whether one is still open.
+  void close_measurement() { measuring_ = false; }
+  bool open_measured() const;
 
  private:
   std::vector<int> started_;       // per deadlock id: the update that detected it
   int updates_ = 0;
   std::vector<int> episode_of_;    // open deadlock each AGV belongs to, or -1
   std::vector<int> merged_count_;  // per deadlock id: how many detections it stands for
+  std::vector<int> measured_count_;  // per deadlock id: how many of those were made while measuring
   int detected_ = 0, resolved_ = 0;
+  bool measuring_ = true;
 };
 
 }  // namespace agvroute

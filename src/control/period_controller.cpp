@@ -35,6 +35,7 @@ void PeriodController::start(const Plant& plant, const DistanceTable& distances,
   for (auto& value : tie_) value = rng();
   // The traffic policies, in the order they run: a later one sees what the earlier decided.
   policies_.clear();
+  parking_ = Parking();
   corridors_.reset();
   rescue_.reset();
   suggestion_.reset();
@@ -43,6 +44,7 @@ void PeriodController::start(const Plant& plant, const DistanceTable& distances,
   const TrafficPolicyOptions& traffic = setup.traffic;
   if (traffic.rescue_after > 0) rescue_.emplace().start(plant, distances, setup);
   if (traffic.pibt_candidates) suggestion_.emplace().start(plant, distances, setup);
+  parking_.start(plant, n, traffic.parking);
   const long closed_arc_cost = traffic.closed_arc_cost > 0 ? traffic.closed_arc_cost : 2 * horizon;
   if (traffic.traffic_blocks) {
     corridors_.emplace(plant);
@@ -93,6 +95,7 @@ std::vector<AgvPlanState> PeriodController::plan_states(const FleetSnapshot& fle
     if (ahead >= 0 && fleet.agv(ahead).goal < 0) states[ahead].in_the_way = true;
     s.restrictions = std::move(decisions.restrictions[i]);
   }
+  if (parking_.any()) parking_.assign(fleet, states);
   if (suggestion_) {
     std::vector<std::vector<int>> paths = suggestion_->paths(fleet, setup_.candidates.horizon);
     for (int i = 0; i < n; ++i) states[i].suggested = std::move(paths[i]);

@@ -16,6 +16,7 @@
 
 #include "control/controller.hpp"
 #include "control/jam_rescue.hpp"
+#include "control/parking.hpp"
 #include "control/pibt_suggestion.hpp"
 #include "control/policies/corridor_map.hpp"
 
@@ -44,6 +45,7 @@ class PeriodController final : public Controller {
   std::vector<std::unique_ptr<TrafficPolicy>> policies_;
   std::optional<JamRescue> rescue_;
   std::optional<PibtSuggestion> suggestion_;
+  Parking parking_;
   std::vector<int> goal_since_, last_goal_;
   std::vector<std::uint64_t> tie_;
 };

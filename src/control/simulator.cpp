@@ -47,6 +47,7 @@ void check_config(const SimulationConfig& config) {
   if (config.candidates.horizon < 1) fail_input("--horizon", "must be at least 1");
   if (config.candidates.candidates < 1) fail_input("--candidates", "must be at least 1");
   if (config.iterations < 0) fail_input("--iterations", "must be at least 0");
+  if (config.settle_periods < 0) fail_input("--settle-periods", "must be at least 0");
 }
 
 ControllerSetup controller_setup(const SimulationConfig& config) {
@@ -77,7 +78,11 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
   result.solver = controller.name();
   result.objective = controller.objective();
   const int horizon = config.candidates.horizon;
-  for (int period = 0; period < config.iterations; ++period) {
+  for (int period = 0; period < config.iterations + config.settle_periods; ++period) {
+    if (period >= config.iterations) {
+      if (period == config.iterations) world.end_measurement();
+      if (!world.measured_deadlock_open()) break;
+    }
     world.begin_period();
     const std::vector<int> goals = world.goals();
     double solve_ms = 0;
@@ -96,7 +101,7 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
     result.solve_ms.push_back(solve_ms);
     result.problem_sizes.push_back(problem_size);
     world.end_period(period, goals);
-    if (progress) progress(period + 1, config.iterations, result.completed_tasks);
+    if (progress && period < config.iterations) progress(period + 1, config.iterations, result.completed_tasks);
   }
   world.finish();
   if (config.faults.any()) {
@@ -183,6 +188,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
       {"rescue_hold", t.rescue_hold},
       {"pibt_candidates", t.pibt_candidates},
       {"fault_traps", t.fault_traps},
+      {"parking", t.parking == ParkingMode::off ? "off" : t.parking == ParkingMode::marked ? "marked" : "auto"},
       {"deadlock_wait", r.config.deadlock_wait},
       {"dispatch", r.config.dispatch == TaskDispatch::assignment ? "assignment" : "first-come"},
       {"dispatch_lookahead", r.config.dispatch_lookahead},

@@ -37,6 +37,12 @@ struct SimulationConfig {
   int deadlock_wait = 5;  // periods on a chain into a cycle or a parked AGV that make a deadlock
   TaskDispatch dispatch = TaskDispatch::first_come;  // control/tasks.hpp
   int dispatch_lookahead = 4;  // assignment: open tasks in the window beyond one per AGV asking
+  // After the `iterations` measured periods, run up to this many more, until every deadlock
+  // detected in the measured ones is resolved (a run's end otherwise cuts off the deadlocks
+  // of its last periods). Tasks, stalls, working rate and deadlocks detected count the
+  // measured periods only; collisions, fallbacks, solve times, positions and events cover
+  // the settling periods too. 0: none.
+  int settle_periods = 0;
 };
 
 struct DeadlockMark {

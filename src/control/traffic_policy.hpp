@@ -11,6 +11,9 @@
 
 namespace agvroute {
 
+// Where idle AGVs park (control/parking.hpp).
+enum class ParkingMode { off, marked, automatic };
+
 struct TrafficPolicyOptions {
   bool traffic_blocks = true;  // same-direction blocks and last-in-first-out dead ends on single-lane corridors
   // One direction at a time on single-lane corridors (part of traffic_blocks). With PIBT's plan
@@ -33,6 +36,8 @@ struct TrafficPolicyOptions {
   // rest of the plant, even those whose goal is there (control/fault_traps.hpp). Acts only while a
   // fault is active. Also obeyed by PIBT (the pibt solver and the jam rescue).
   bool fault_traps = true;
+  // Idle AGVs go to parking places (control/parking.hpp): the plant's marked ones by default.
+  ParkingMode parking = ParkingMode::marked;
 };
 
 struct TrafficDecisions {

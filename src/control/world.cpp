@@ -249,7 +249,17 @@ std::vector<bool> World::fault_bound(const FleetSnapshot& now, const std::vector
   return bound;
 }
 
+void World::end_measurement() {
+  measured_ = Measured{result_.completed_tasks, result_.max_stall_periods, moved_steps_};
+  deadlocks_.close_measurement();
+}
+
 void World::finish() {
+  if (measured_) {
+    result_.completed_tasks = measured_->completed_tasks;
+    result_.max_stall_periods = measured_->max_stall_periods;
+    moved_steps_ = measured_->moved_steps;
+  }
   result_.deadlocks_detected = deadlocks_.detected();
   result_.deadlocks_resolved = deadlocks_.resolved();
   result_.oldest_open_deadlock = deadlocks_.oldest_open();

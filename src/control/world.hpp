@@ -41,6 +41,12 @@ class World {
   void begin_period() { moved_.assign(size(), false); }
   // Stall counts and deadlocks at the end of a period; `goals` are the goals it began with.
   void end_period(int period, const std::vector<int>& goals);
+  // After the last measured period (SimulationConfig::settle_periods): the counts of the run
+  // (tasks, stalls, working rate, deadlocks detected) stop here; the deadlocks detected so far
+  // are followed on until they are resolved.
+  void end_measurement();
+  // Whether a deadlock detected while measuring is still open.
+  bool measured_deadlock_open() const { return deadlocks_.open_measured(); }
   void finish();
 
  private:
@@ -80,6 +86,11 @@ class World {
   std::deque<std::vector<AgvStatus>> history_;  // the last latency_steps + 1 states
   std::vector<bool> moved_;
   long moved_steps_ = 0;
+  struct Measured {
+    int completed_tasks, max_stall_periods;
+    long moved_steps;
+  };
+  std::optional<Measured> measured_;  // the counts at end_measurement()
   int now_ = 0;
   bool reserve_next_tasks_ = false;
 };

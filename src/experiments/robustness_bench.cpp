@@ -121,9 +121,12 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
 
   int total = 0;
   for (const RobustnessPlant& p : config.plants) total += static_cast<int>(p.fleets.size() * to_run.size());
-  fmt::print(out, "{} plants, {} runs per solver, {} periods of {} steps, task seed {}, annealers {} reads per period\n\n",
+  fmt::print(out,
+             "{} plants, {} runs per solver, {} periods of {} steps (then up to {} more while a deadlock they detected "
+             "is open; tasks and stalls count the {} periods), task seed {}, annealers {} reads per period\n\n",
              config.plants.size(), total / static_cast<int>(to_run.size()), config.simulation.iterations,
-             config.simulation.candidates.horizon, config.simulation.seed, config.solver_options.reads);
+             config.simulation.candidates.horizon, config.simulation.settle_periods, config.simulation.iterations,
+             config.simulation.seed, config.solver_options.reads);
 
   std::vector<RunRow> rows;
   {
@@ -177,9 +180,9 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
     }
   }
 
-  fmt::print(out, "| solver | runs | tasks | runs with a stall > {} | worst stall | deadlocks open at the end (runs), oldest | "
+  fmt::print(out, "| solver | runs | tasks | runs with a stall > {} | worst stall | deadlocks unresolved {} periods after the end (runs), oldest | "
                   "tasks / PIBT p10 · median | runs ≥ PIBT | runs ≥ 95 % PIBT where PIBT did not jam | collisions | fallbacks |\n",
-             bound);
+             bound, config.simulation.settle_periods);
   fmt::print(out, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::string& name : solvers) {
     const Tally& t = tally[name];

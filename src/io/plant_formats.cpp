@@ -28,6 +28,7 @@ struct DraftNode {
   double x = 0, y = 0;
   bool station = false;
   std::string name;  // the other tool's name for it, kept in the JSON for traceability
+  bool parking = false;  // openTCS: a PARK_POSITION point
 };
 
 struct DraftArc {
@@ -67,6 +68,7 @@ ImportedPlant finish(const Draft& draft, const std::string& source) {
       j["station"] = true;
       ++stations;
     }
+    if (node.parking) j["parking"] = true;
     if (!node.name.empty()) j["name"] = node.name;
     nodes.push_back(std::move(j));
   }
@@ -359,7 +361,9 @@ ImportedPlant import_opentcs(const std::string& text, const std::string& source)
       fail_input(xml_where(source, p), fmt::format("position ({}, {}) mm is beyond the limit of +-{} mm", x, y, kMaxPositionMm));
     if (!point_of.emplace(name, static_cast<int>(draft.nodes.size())).second)
       fail_input(xml_where(source, p), "duplicate point name");
-    draft.nodes.push_back({static_cast<int>(draft.nodes.size()), x / 1000, y / 1000, false, name});
+    const char* type = p->Attribute("type");
+    draft.nodes.push_back({static_cast<int>(draft.nodes.size()), x / 1000, y / 1000, false, name,
+                           type != nullptr && std::string_view(type) == "PARK_POSITION"});
   }
   auto point = [&](const tinyxml2::XMLElement* e, const char* attribute) {
     const std::string name = required_attribute(e, attribute, source);

@@ -143,6 +143,7 @@ Plant Plant::from_json(const json& doc, const std::string& source) {
     node.x = coordinate(require(n, "x", where), where, "\"x\"");
     node.y = coordinate(require(n, "y", where), where, "\"y\"");
     node.station = boolean(n, "station", where);
+    node.parking = boolean(n, "parking", where);
     const bool fresh = string_ids ? plant.index_of_text_.emplace(ids[k].text, index).second
                                   : plant.sparse_index_.emplace(node.id, index).second;
     if (!fresh) {
@@ -328,6 +329,7 @@ json Plant::to_json() const {
     const Node& node = nodes_[v];
     json n = {{"id", id_json(v)}, {"x", node.x}, {"y", node.y}};
     if (node.station) n["station"] = true;
+    if (node.parking) n["parking"] = true;
     nodes.push_back(std::move(n));
   }
   json edges = json::array();

@@ -37,6 +37,7 @@ struct Node {
   double x = 0, y = 0;
   bool station = false;
   bool midpoint = false;  // created by splitting a long edge
+  bool parking = false;   // a place where idle AGVs park (control/parking.hpp)
 };
 
 struct Arc {

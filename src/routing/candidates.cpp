@@ -128,6 +128,7 @@ int preferred_next(const Plant& plant, const DistanceTable& distances, int node,
 double route_weight(const AgvPlanState& agv, const CandidateOptions& options) {
   if (options.objective == Objective::paper) return 1;
   if (agv.restrictions.give_way) return options.yield_weight;
+  if (agv.parking) return options.parking_weight;
   return 1 + options.aging * std::min(agv.stall_periods, options.aging_cap) + options.priority * agv.rank;
 }
 

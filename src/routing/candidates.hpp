@@ -30,7 +30,9 @@
 //     that gives way also has its goal routes cut where they would run onto that path, pays
 //     for ending on it, and has weight yield_weight;
 //   - optional weights (off by default: they measured no better with the policies):
-//     cost = w_i * d*, w_i = 1 + aging * min(stall_i, aging_cap) + priority * rank_i.
+//     cost = w_i * d*, w_i = 1 + aging * min(stall_i, aging_cap) + priority * rank_i;
+//   - an idle AGV heading for a parking place (control/parking.hpp) has that place as its goal
+//     and w_i = parking_weight.
 //     Weights are > 0, so costs stay >= 0 (routing/qubo.hpp).
 #include <vector>
 
@@ -52,6 +54,7 @@ struct AgvPlanState {
   double rank = 0;        // priority in [0, 1), higher yields less
   bool blocked = false;   // its preferred next node is occupied by another AGV
   bool in_the_way = false;  // idle, and another AGV's preferred next node is its node
+  bool parking = false;     // idle, heading for the parking place `goal` (control/parking.hpp)
   RouteRestrictions restrictions;
   // A path another planner suggests (node indices, start first, one per step; a repeated node
   // is a wait): offered as one more candidate, cut where the restrictions forbid it.
@@ -77,6 +80,7 @@ struct CandidateOptions {
   double idle_move_cost = 0.5;  // per arc, for an idle AGV stepping out of the way
   double yield_weight = 0.05;   // w_i of an AGV that gives way: any progress of the other outweighs its detour
   double in_the_way_cost = 1;   // added to a giving-way AGV's routes that end on the path to keep clear
+  double parking_weight = 0.1;  // w_i of an idle AGV heading for a parking place
   // Threads building the AGVs' route groups; the problem does not depend on it.
   int threads = 1;
 };

@@ -43,6 +43,46 @@ TEST(DeadlockAware, HeadOnMeetingInACorridorResolvesWithinAFewPeriods) {
   }
 }
 
+// A run's end cuts off the deadlocks of its last periods; settling periods follow them until
+// they are resolved, and count nothing else.
+TEST(DeadlockAware, SettlingPeriodsFollowTheDeadlocksOpenAtTheEnd) {
+  const Plant plant = corridor_with_pocket();
+  // Without the policies that keep the AGVs from meeting head-on, they meet and deadlock,
+  // and the jam rescue gets them out.
+  SimulationConfig meet = head_on_config(Objective::deadlock_aware);
+  meet.iterations = 30;
+  meet.traffic.traffic_blocks = meet.traffic.sidings = false;
+  meet.candidates.evasion_routes = false;
+  const SimulationResult full = simulate(plant, *make_controller("greedy", {}), meet);
+  ASSERT_FALSE(full.deadlock_periods.empty());  // the head-on meeting is detected before it is resolved
+  ASSERT_EQ(full.deadlocks_resolved, full.deadlocks_detected);
+  SimulationConfig cut = meet;
+  cut.iterations = full.deadlock_periods.front().period + 1;  // ends while the deadlock is open
+  const SimulationResult plain = simulate(plant, *make_controller("greedy", {}), cut);
+  ASSERT_GE(plain.deadlocks_detected, 1);
+  EXPECT_LT(plain.deadlocks_resolved, plain.deadlocks_detected);
+  EXPECT_GE(plain.oldest_open_deadlock, 1);
+  cut.settle_periods = 10;
+  const SimulationResult settled = simulate(plant, *make_controller("greedy", {}), cut);
+  EXPECT_EQ(settled.deadlocks_detected, plain.deadlocks_detected);
+  EXPECT_EQ(settled.deadlocks_resolved, settled.deadlocks_detected);
+  EXPECT_EQ(settled.oldest_open_deadlock, 0);
+  // The counts are the measured periods'.
+  EXPECT_EQ(settled.completed_tasks, plain.completed_tasks);
+  EXPECT_EQ(settled.max_stall_periods, plain.max_stall_periods);
+  EXPECT_DOUBLE_EQ(settled.working_rate, plain.working_rate);
+  // It stopped settling once the deadlock was resolved, before the bound.
+  EXPECT_GT(settled.solve_ms.size(), plain.solve_ms.size());
+  EXPECT_LT(settled.solve_ms.size(), plain.solve_ms.size() + 10);
+  // Under the paper's objective the jam never resolves: all ten settling periods run.
+  SimulationConfig jam = head_on_config(Objective::paper);
+  jam.settle_periods = 10;
+  const SimulationResult jammed = simulate(plant, *make_controller("greedy", {}), jam);
+  EXPECT_EQ(jammed.deadlocks_resolved, 0);
+  EXPECT_GE(jammed.deadlocks_detected, 1);
+  EXPECT_EQ(jammed.solve_ms.size(), static_cast<std::size_t>(jam.iterations + 10));
+}
+
 TEST(DeadlockAware, PaperObjectiveReproducesThePlainJam) {
   const Plant plant = corridor_with_pocket();
   for (const std::string name : {"exact", "greedy"}) {
@@ -133,6 +173,21 @@ TEST(DeadlockDetection, CycleOfWaitingAgvsIsDetected) {
   EXPECT_TRUE(tracker.update(broken, std::vector<bool>(4, false)).empty());
   EXPECT_EQ(tracker.resolved(), 1);
   EXPECT_EQ(tracker.oldest_open(), 0);
+
+  // After close_measurement, a new deadlock is followed but not counted.
+  DeadlockTracker settling(4);
+  settling.update(waits_for, short_wait);  // AGVs 0-2
+  settling.close_measurement();
+  EXPECT_TRUE(settling.open_measured());
+  const std::vector<int> alone{-1, -1, -1, 2};
+  const std::vector<bool> only_three{false, false, false, true};
+  settling.update(alone, only_three);  // 0-2 resolved; 3 is a new deadlock
+  EXPECT_EQ(settling.detected(), 1);
+  EXPECT_EQ(settling.resolved(), 1);
+  EXPECT_FALSE(settling.open_measured());
+  EXPECT_EQ(settling.oldest_open(), 0);
+  settling.update(alone, std::vector<bool>(4, false));
+  EXPECT_EQ(settling.resolved(), 1);
 }
 
 TEST(DeadlockDetection, ChainIntoAParkedAgvCountsAfterALongWait) {

@@ -253,3 +253,23 @@ TEST(IoPlant, AFileInAnotherFormatGetsTheFromToUse) {
   EXPECT_EQ(guess_plant_format("x.map", "type octile\n"), "movingai");
   EXPECT_EQ(guess_plant_format("x.map", "2,3\n"), "rhcr-map");
 }
+
+// openTCS park positions become parking places (control/parking.hpp), and survive the JSON.
+TEST(IoPlant, OpenTcsParkPositionsBecomeParkingNodes) {
+  const std::string model =
+      "<model name=\"m\">\n"
+      "<point name=\"A\" positionX=\"0\" positionY=\"0\" type=\"HALT_POSITION\"/>\n"
+      "<point name=\"B\" positionX=\"1000\" positionY=\"0\" type=\"PARK_POSITION\"/>\n"
+      "<point name=\"C\" positionX=\"2000\" positionY=\"0\"/>\n"
+      "<path name=\"AB\" sourcePoint=\"A\" destinationPoint=\"B\"/>\n"
+      "<path name=\"BC\" sourcePoint=\"B\" destinationPoint=\"C\"/>\n"
+      "<location name=\"L1\"><link point=\"A\"/></location>\n"
+      "<location name=\"L2\"><link point=\"C\"/></location>\n"
+      "</model>\n";
+  const Plant plant = Plant::from_json(import_plant(model, "opentcs", "m.xml").plant, "m.xml");
+  ASSERT_EQ(plant.num_nodes(), 3);
+  for (int v = 0; v < 3; ++v) EXPECT_EQ(plant.node(v).parking, plant.node(v).x == 1) << v;
+  const Plant again = Plant::from_json(plant.to_json(), "again.json");
+  EXPECT_TRUE(again.node(1).parking);
+  EXPECT_FALSE(again.node(0).parking);
+}
