@@ -68,6 +68,10 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
                     "first-come (a free AGV takes the next task) or assignment (free AGVs matched to the open tasks "
                     "by least distance, ties to the longest-waiting task; control/task_assignment.hpp)",
                     "first-come");
+  cmd.add_option("--task-swaps", config.task_swaps,
+                 "AGVs on their way to their pick-ups exchange tasks where that shortens both ways in sum "
+                 "(undoes crossings; control/task_swap.hpp)")
+      ->capture_default_str();
   cmd.add_option("--dispatch-lookahead", config.dispatch_lookahead,
                  "assignment: open tasks in the window beyond one per AGV asking")
       ->capture_default_str()->check(whole_number(0, 10'000));

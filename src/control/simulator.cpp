@@ -160,6 +160,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
           {"working_rate", r.working_rate},
           {"collisions", r.collisions},
           {"fallbacks", r.fallbacks},
+          {"task_swaps_made", r.task_swaps},
           {"limit_hits", r.limit_hits},
           {"worst_gap", r.worst_gap},
           {"max_stall_periods", r.max_stall_periods},
@@ -192,6 +193,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
       {"deadlock_wait", r.config.deadlock_wait},
       {"dispatch", r.config.dispatch == TaskDispatch::assignment ? "assignment" : "first-come"},
       {"dispatch_lookahead", r.config.dispatch_lookahead},
+      {"task_swaps", r.config.task_swaps},
       {"speed_mps", r.config.speed_mps}};
   if (!r.faults_summary.is_null()) summary["faults"] = r.faults_summary;
   return summary;

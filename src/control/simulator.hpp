@@ -37,6 +37,9 @@ struct SimulationConfig {
   int deadlock_wait = 5;  // periods on a chain into a cycle or a parked AGV that make a deadlock
   TaskDispatch dispatch = TaskDispatch::first_come;  // control/tasks.hpp
   int dispatch_lookahead = 4;  // assignment: open tasks in the window beyond one per AGV asking
+  // AGVs on their way to their pick-ups exchange tasks when that shortens both ways in sum
+  // (control/task_swap.hpp); off by default.
+  bool task_swaps = false;
   // After the `iterations` measured periods, run up to this many more, until every deadlock
   // detected in the measured ones is resolved (a run's end otherwise cuts off the deadlocks
   // of its last periods). Tasks, stalls, working rate and deadlocks detected count the
@@ -64,6 +67,7 @@ struct SimulationResult {
   double working_rate = 0;
   int collisions = 0;
   int fallbacks = 0;
+  int task_swaps = 0;        // exchanges made by SimulationConfig::task_swaps
   int limit_hits = 0;        // periods where the solver stopped on a time limit
   double worst_gap = 0;      // the largest relative optimality gap left by such a stop
   int max_stall_periods = 0;

@@ -6,6 +6,7 @@
 #include "control/fault_traps.hpp"
 #include "control/interlock.hpp"
 #include "control/seed_streams.hpp"
+#include "control/task_swap.hpp"
 #include "util/rng.hpp"
 
 namespace agvroute {
@@ -312,7 +313,40 @@ void World::arrive(int t) {
     }
   }
   if (pool_) dispatch(t, free);
+  if (config_.task_swaps) swap_tasks(t);
   else if (reserve_next_tasks_) reserve(t);
+}
+
+// SimulationConfig::task_swaps (control/task_swap.hpp). A swap is in the trace as both tasks
+// released and assigned again (so a swapped task is listed again in the trace's "tasks", which
+// lists the tasks in hand-out order); an AGV that stands on its new pick-up has it picked up at once.
+void World::swap_tasks(int t) {
+  std::vector<int> who;
+  std::vector<SwapCandidate> heading;
+  for (int i = 0; i < size(); ++i) {
+    const AgvState& agv = fleet_[i];
+    if (!agv.task || agv.loaded || faults_.broken(i, t + 1)) continue;
+    who.push_back(i);
+    heading.push_back({agv.node, plant_.index_of(agv.task->pickup)});
+  }
+  for (const auto& [a, b] : uncrossing_swaps(heading, distances_)) {
+    AgvState &x = fleet_[who[a]], &y = fleet_[who[b]];
+    result_.events.push_back({t, who[a], "released", x.task->id});
+    result_.events.push_back({t, who[b], "released", y.task->id});
+    std::swap(x.task, y.task);
+    result_.events.push_back({t, who[a], "assigned", x.task->id});
+    result_.events.push_back({t, who[b], "assigned", y.task->id});
+    result_.tasks_used.push_back(*x.task);  // as for every "assigned": the trace's tasks in hand-out order
+    result_.tasks_used.push_back(*y.task);
+    ++result_.task_swaps;
+  }
+  for (int i : who) {
+    AgvState& agv = fleet_[i];
+    if (!agv.loaded && plant_.node(agv.node).id == agv.task->pickup) {
+      agv.loaded = true;
+      result_.events.push_back({t, i, "picked_up", agv.task->id});
+    }
+  }
 }
 
 void World::take(int t, int i, const Task& task) {

@@ -73,6 +73,7 @@ class World {
   void reserve(int t);
   void dispatch(int t, const std::vector<int>& free);
   void take(int t, int i, const Task& task);
+  void swap_tasks(int t);
 
   const Plant& plant_;
   const DistanceTable& distances_;
