@@ -9,7 +9,6 @@
 #include "commands/flag_checks.hpp"
 #include "experiments/scale_bench.hpp"
 #include "plant/generate.hpp"
-#include "routing/guided_search.hpp"
 #include "util/errors.hpp"
 #include "util/files.hpp"
 
@@ -21,7 +20,6 @@ struct ScaleFlags {
   experiments::ScaleBenchConfig config;
   std::string plant_file, baseline_file;
   int threads = 1;
-  bool closure_rows = true;
 };
 
 void run_scale(ScaleFlags flags) {
@@ -62,7 +60,6 @@ void run_scale(ScaleFlags flags) {
     return Plant::from_json(generate_plant(o), "kiva");
   }();
   config.simulation.candidates.threads = flags.threads;
-  set_closure_rows(flags.closure_rows);
   config.solver_options.threads = flags.threads;
   experiments::run_scale_bench(plant, config, stdout);
 }
@@ -94,7 +91,7 @@ void add_bench_scale_command(CLI::App& app) {
                   "annealers: whole (one problem), components (one per conflict component, AGVs alone take their "
                   "cheapest route) or components-relative; default: each solver's own")
       ->check(one_of({"whole", "components", "components-relative"}));
-  cmd->add_option("--closure-rows", flags->closure_rows,
+  cmd->add_option("--closure-rows", c.simulation.candidates.closure_rows,
                   "an AGV with closed arcs gets its goal's distance rows under them as its searches' heuristic; "
                   "false: searches guided by the plant's table (the same routes, slower)")
       ->capture_default_str();

@@ -64,7 +64,7 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
   for (const BlockedWindow& w : person_windows(given.faults, plant, given.iterations * given.candidates.horizon,
                                                derive_seed(given.seed, seed_stream::people), 1.0 / given.speed_mps))
     config.faults.blocked.push_back(w);
-  const DistanceTable distances(plant);
+  DistanceTable distances(plant);  // rows of goals no AGV holds are freed between periods
   SimulationResult result;
   result.config = config;
   result.node_ids = plant.id_table();
@@ -96,6 +96,13 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
     result.solve_ms.push_back(solve_ms);
     result.problem_sizes.push_back(problem_size);
     world.end_period(period, goals);
+    // Rows of goals nobody holds are freed once they outnumber the held ones: rows asked every
+    // period (the task pool's pick-ups, say) are not made again each period, and a long run
+    // holds at most about twice the rows its fleet's tasks need, not one per station ever asked.
+    std::vector<int> held = world.held_goals();
+    std::sort(held.begin(), held.end());
+    held.erase(std::unique(held.begin(), held.end()), held.end());
+    if (distances.rows_filled() > 2 * static_cast<int>(held.size()) + 64) distances.keep_rows(held);
     if (progress) progress(period + 1, config.iterations, result.completed_tasks);
   }
   world.finish();

@@ -45,6 +45,17 @@ std::vector<int> World::goals() const {
   return goals;
 }
 
+std::vector<int> World::held_goals() const {
+  std::vector<int> goals;
+  for (const AgvState& agv : fleet_)
+    for (const std::optional<Task>& task : {agv.task, agv.reserved})
+      if (task) {
+        goals.push_back(plant_.index_of(task->pickup));
+        goals.push_back(plant_.index_of(task->dropoff));
+      }
+  return goals;
+}
+
 FleetSnapshot World::snapshot(int period, int time) const {
   return FleetSnapshot(plant_, distances_, period, time, status(time), faults_.blocked_at(time + 1));
 }

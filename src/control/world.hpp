@@ -30,6 +30,9 @@ class World {
   FleetSnapshot snapshot_for_planning(int period, int time) const;
   // Each AGV's goal now (node index, -1: none).
   std::vector<int> goals() const;
+  // Every node an AGV's tasks still lead to: pick-ups and drop-offs of the tasks held and
+  // reserved (node indices, repeats possible).
+  std::vector<int> held_goals() const;
   // The fleet as it is now.
   FleetSnapshot snapshot(int period, int time) const;
 

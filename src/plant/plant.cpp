@@ -386,9 +386,10 @@ int Plant::arc_between(int u, int v) const {
 
 struct DistanceTable::Storage {
   std::mutex mutex;
-  std::vector<std::unique_ptr<std::uint16_t[]>> narrow_rows;
+  std::vector<std::unique_ptr<std::uint16_t[]>> narrow_rows;  // by goal, null where not held
   std::vector<std::unique_ptr<int[]>> wide_rows;
-  std::vector<int> dist, queue;  // the search's scratch, reused under the mutex
+  int held = 0;
+  std::vector<int> queue;  // the search's scratch, reused under the mutex
 };
 
 DistanceTable::DistanceTable(const Plant& plant)
@@ -403,6 +404,7 @@ DistanceTable::DistanceTable(const Plant& plant)
     station_[v] = plant.node(v).station;
     row_[v].store(nullptr, std::memory_order_relaxed);
   }
+  (narrow_ ? storage_->narrow_rows.resize(num_nodes_) : storage_->wide_rows.resize(num_nodes_));
   in_from_.reserve(in_begin_.back());
   for (int v = 0; v < num_nodes_; ++v)
     for (int a : plant.in_arcs(v)) in_from_.push_back(plant.arc(a).from);
@@ -410,44 +412,69 @@ DistanceTable::DistanceTable(const Plant& plant)
 
 DistanceTable::~DistanceTable() = default;
 
-const void* DistanceTable::fill(int goal) const {
-  std::lock_guard lock(storage_->mutex);
-  if (const void* done = row_[goal].load(std::memory_order_acquire)) return done;  // filled meanwhile
-  std::vector<int>& dist = storage_->dist;
-  std::vector<int>& queue = storage_->queue;
-  dist.assign(num_nodes_, kUnreachable);
-  queue.assign(1, goal);
-  dist[goal] = 0;
-  for (std::size_t head = 0; head < queue.size(); ++head) {
+namespace {
+// One backward breadth-first search from `goal`, written straight into the row (Value: 2 or
+// 4 bytes); `queue` is scratch.
+template <class Value>
+void breadth_first_row(int goal, int num_nodes, const std::vector<int>& in_begin, const std::vector<int>& in_from,
+                       Value unreached, Value* row, std::vector<int>& queue) {
+  std::fill(row, row + num_nodes, unreached);
+  queue.resize(num_nodes);
+  std::size_t tail = 0;
+  queue[tail++] = goal;
+  row[goal] = 0;
+  for (std::size_t head = 0; head < tail; ++head) {
     const int v = queue[head];
-    for (int k = in_begin_[v]; k < in_begin_[v + 1]; ++k) {
-      const int u = in_from_[k];
-      if (dist[u] == kUnreachable) {
-        dist[u] = dist[v] + 1;
-        queue.push_back(u);
+    const Value next = static_cast<Value>(row[v] + 1);
+    for (int k = in_begin[v]; k < in_begin[v + 1]; ++k) {
+      const int u = in_from[k];
+      if (row[u] == unreached) {
+        row[u] = next;
+        queue[tail++] = u;
       }
     }
   }
+}
+}  // namespace
+
+const void* DistanceTable::fill(int goal) const {
+  std::lock_guard lock(storage_->mutex);
+  if (const void* done = row_[goal].load(std::memory_order_acquire)) return done;  // filled meanwhile
   const void* row = nullptr;
   if (narrow_) {  // every distance is below num_nodes_ < kNarrowUnreachable
-    auto narrow = std::make_unique<std::uint16_t[]>(num_nodes_);
-    for (int v = 0; v < num_nodes_; ++v)
-      narrow[v] = dist[v] == kUnreachable ? kNarrowUnreachable : static_cast<std::uint16_t>(dist[v]);
+    std::unique_ptr<std::uint16_t[]> narrow(new std::uint16_t[num_nodes_]);
+    breadth_first_row<std::uint16_t>(goal, num_nodes_, in_begin_, in_from_, kNarrowUnreachable, narrow.get(),
+                                     storage_->queue);
     row = narrow.get();
-    storage_->narrow_rows.push_back(std::move(narrow));
+    storage_->narrow_rows[goal] = std::move(narrow);
   } else {
-    auto wide = std::make_unique<int[]>(num_nodes_);
-    std::copy(dist.begin(), dist.end(), wide.get());
+    std::unique_ptr<int[]> wide(new int[num_nodes_]);
+    breadth_first_row<int>(goal, num_nodes_, in_begin_, in_from_, kUnreachable, wide.get(), storage_->queue);
     row = wide.get();
-    storage_->wide_rows.push_back(std::move(wide));
+    storage_->wide_rows[goal] = std::move(wide);
   }
+  ++storage_->held;
   row_[goal].store(row, std::memory_order_release);
   return row;
 }
 
 int DistanceTable::rows_filled() const {
   std::lock_guard lock(storage_->mutex);
-  return static_cast<int>(storage_->narrow_rows.size() + storage_->wide_rows.size());
+  return storage_->held;
+}
+
+void DistanceTable::keep_rows(const std::vector<int>& goals) {
+  std::lock_guard lock(storage_->mutex);
+  std::vector<bool> keep(num_nodes_, false);
+  for (int g : goals)
+    if (g >= 0 && g < num_nodes_) keep[g] = true;
+  for (int v = 0; v < num_nodes_; ++v) {
+    if (keep[v] || row_[v].load(std::memory_order_relaxed) == nullptr) continue;
+    row_[v].store(nullptr, std::memory_order_relaxed);
+    if (narrow_) storage_->narrow_rows[v].reset();
+    else storage_->wide_rows[v].reset();
+    --storage_->held;
+  }
 }
 
 }  // namespace agvroute

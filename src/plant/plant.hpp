@@ -112,8 +112,8 @@ class Plant {
 // distance from every node, by one backward breadth-first search) is made the first time
 // that goal is asked for and kept, as in the distance table of LaCAM (K. Okumura, "LaCAM:
 // Search-Based Algorithm for Quick Multi-Agent Pathfinding", AAAI 2023). The answers do not
-// depend on the order of the questions. Safe to query from several threads at once: a row is
-// published through an atomic pointer after it is filled under a mutex.
+// depend on the order of the questions, nor on which rows are held. Safe to query from several
+// threads at once: a row is published through an atomic pointer after it is filled under a mutex.
 class DistanceTable {
  public:
   explicit DistanceTable(const Plant& plant);
@@ -149,8 +149,12 @@ class DistanceTable {
     if (r == nullptr) r = fill(goal);
     return narrow_ ? Row(static_cast<const std::uint16_t*>(r), nullptr) : Row(nullptr, static_cast<const int*>(r));
   }
-  // Rows made so far.
+  // Rows held now.
   int rows_filled() const;
+  // Frees the row of every goal not in `goals` (node indices; -1 is skipped): a row asked for
+  // again is made again, the same. Bounds the memory of a long run by the goals the fleet holds
+  // instead of every station ever asked. Not while any thread reads the table (between periods).
+  void keep_rows(const std::vector<int>& goals);
 
  private:
   const void* fill(int goal) const;

@@ -77,6 +77,11 @@ struct CandidateOptions {
   double idle_move_cost = 0.5;  // per arc, for an idle AGV stepping out of the way
   double yield_weight = 0.05;   // w_i of an AGV that gives way: any progress of the other outweighs its detour
   double in_the_way_cost = 1;   // added to a giving-way AGV's routes that end on the path to keep clear
+  // An AGV with closed arcs gets its goal's distance rows under its closures as its searches'
+  // heuristic (routing/guided_search.hpp, WeightedRow) instead of the plant's table, which does
+  // not know them. The problem is the same either way (tests); false only measures what the
+  // rows save (`bench scale --closure-rows false`).
+  bool closure_rows = true;
   // Threads building the AGVs' route groups; the problem does not depend on it.
   int threads = 1;
 };

@@ -1,7 +1,6 @@
 #include "routing/guided_search.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -375,13 +374,6 @@ std::vector<long> guided_distances(const Plant& plant, WeightedRow& row, const s
   for (std::size_t k = 0; k < from.size(); ++k) out.push_back(search(plant, view, from[k], row.goal(), extra, 0, k > 0).length);
   return out;
 }
-
-namespace {
-std::atomic<bool> closure_rows_on{true};
-}  // namespace
-
-void set_closure_rows(bool on) { closure_rows_on = on; }
-bool closure_rows() { return closure_rows_on; }
 
 // Dial's buckets (Dial 1969) for keys up to kNear ahead, a binary heap for the rest (closed
 // arcs), each node settled once at its least distance. The key is distance + bound: the bound

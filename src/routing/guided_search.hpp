@@ -117,11 +117,4 @@ GuidedPath guided_shortest_path(const Plant& plant, WeightedRow& row, int from, 
 std::vector<long> guided_distances(const Plant& plant, WeightedRow& row, const std::vector<int>& from,
                                    const ArcSurcharges& extra);
 
-// Whether build_problem (routing/candidates.hpp) gives an AGV with closed arcs its goal's rows
-// under them as its searches' heuristic: on by default. The problem is the same either way
-// (a test); off only measures what the rows save (`bench scale --closure-rows false`). Set it
-// before problems are built, not while they are.
-void set_closure_rows(bool on);
-bool closure_rows();
-
 }  // namespace agvroute

@@ -313,3 +313,23 @@ TEST(DistanceTable, ConcurrentFirstQueriesAgree) {
   for (long sum : sums) EXPECT_EQ(sum, expected);
   EXPECT_EQ(shared.rows_filled(), plant.num_nodes());
 }
+
+// keep_rows frees the rows of the goals not named; asked again, a freed row is made again with
+// the same distances (the test fails if a freed row were left published or made differently).
+TEST(DistanceTable, KeepRowsFreesTheOthersAndRemakesThemTheSame) {
+  const Plant plant = Plant::default_plant();
+  DistanceTable table(plant);
+  const DistanceTable reference(plant);
+  const std::vector<int>& s = plant.stations();
+  for (int k = 0; k < 4; ++k) table.distance(0, s[k]);
+  ASSERT_EQ(table.rows_filled(), 4);
+  table.keep_rows({s[1], -1, s[3], s[3]});
+  EXPECT_EQ(table.rows_filled(), 2);
+  for (int v = 0; v < plant.num_nodes(); ++v)  // s[0] and s[2] made again, s[1] and s[3] kept
+    for (int k = 0; k < 4; ++k) ASSERT_EQ(table.distance(v, s[k]), reference.distance(v, s[k])) << v << " " << k;
+  EXPECT_EQ(table.rows_filled(), 4);
+  table.keep_rows({});
+  EXPECT_EQ(table.rows_filled(), 0);
+  EXPECT_EQ(table.distance(s[2], s[2]), 0);
+  EXPECT_EQ(table.rows_filled(), 1);
+}

@@ -306,10 +306,36 @@ TEST(BuildProblem, ClosureRowsBuildTheSameProblem) {
     agv.restrictions.immobile = rng.below(20) == 0;
   }
   CandidateOptions options;
-  ASSERT_TRUE(closure_rows());  // on by default
+  ASSERT_TRUE(options.closure_rows);  // on by default
   const std::string with_rows = build_problem(plant, table, fleet, options).to_json().dump();
-  set_closure_rows(false);
+  options.closure_rows = false;
   const std::string without = build_problem(plant, table, fleet, options).to_json().dump();
-  set_closure_rows(true);
   EXPECT_EQ(without, with_rows);
+}
+
+// With the closures' rows or without, the same problem on random small plants (one-way roads
+// too) with random closures, own and shared, and AGVs going on past the pick-up.
+TEST(BuildProblem, ClosureRowsBuildTheSameProblemOnRandomPlants) {
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const Plant plant = random_plant(seed + 50, seed % 2 ? 0.3 : 0.0);
+    const DistanceTable table(plant);
+    Rng rng(seed);
+    std::vector<RouteRestrictions::ClosedArc> shared;
+    for (int k = 0; k < 4; ++k) shared.push_back({static_cast<int>(rng.below(plant.num_arcs())), 3});
+    std::vector<AgvPlanState> fleet(24);
+    for (AgvPlanState& agv : fleet) {
+      agv.node = static_cast<int>(rng.below(plant.num_nodes()));
+      agv.goal = plant.stations()[rng.below(plant.stations().size())];
+      if (rng.below(3) == 0) agv.next_goal = plant.stations()[rng.below(plant.stations().size())];
+      agv.blocked = rng.below(3) == 0;
+      if (rng.below(4) != 0) agv.restrictions.closed_arcs = shared;
+      for (int k = static_cast<int>(rng.below(3)); k > 0; --k)
+        agv.restrictions.closed_arcs.push_back(
+            {static_cast<int>(rng.below(plant.num_arcs())), rng.below(2) ? plant.num_nodes() : 2});
+    }
+    CandidateOptions options;
+    const std::string with_rows = build_problem(plant, table, fleet, options).to_json().dump();
+    options.closure_rows = false;
+    EXPECT_EQ(build_problem(plant, table, fleet, options).to_json().dump(), with_rows) << "seed " << seed;
+  }
 }
