@@ -32,6 +32,10 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
   cmd.add_option("--corridor-flow", config.traffic.corridor_flow,
                  "deadlock-aware: one direction at a time on single-lane corridors (with --traffic-blocks)")
       ->capture_default_str();
+  cmd.add_option("--priced-closures", config.candidates.priced_closures,
+                 "deadlock-aware: route searches weigh a closed arc by its d* surcharge instead of as forbidden "
+                 "(routes are still cut before it)")
+      ->capture_default_str();
   cmd.add_option("--dead-end-stack", config.traffic.dead_end_stack,
                  "deadlock-aware: a dead end takes a further AGV when all inside are deeper in than it must go "
                  "(false: one AGV at a time)")

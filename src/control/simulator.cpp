@@ -173,6 +173,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
       {"onward_past_pickup", c.onward_past_pickup},
       {"onward_past_dropoff", c.onward_past_dropoff},
       {"evasion_routes", c.evasion_routes},
+      {"priced_closures", c.priced_closures},
       {"aging", c.aging},
       {"priority_weight", c.priority},
       {"traffic_blocks", t.traffic_blocks},

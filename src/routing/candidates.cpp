@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "routing/guided_search.hpp"
+#include "routing/priced_closures.hpp"
 
 namespace agvroute {
 
@@ -171,8 +172,12 @@ bool contains(const std::vector<int>& values, int value) {
   return std::find(values.begin(), values.end(), value) != values.end();
 }
 
-// What a closed arc weighs in the route searches: more than any way round.
+// What a closed arc weighs in the route searches: more than any way round, or, with priced
+// closures, its d* surcharge.
 constexpr long kClosedRouteWeight = 1 << 20;
+long closed_arc_search_weight(const RouteRestrictions::ClosedArc& c, const CandidateOptions& options) {
+  return options.priced_closures ? priced_closure_weight(c.surcharge) : kClosedRouteWeight;
+}
 
 // Where a goal route goes on once it reaches the goal (deadlock-aware objective): the drop-off
 // past a pick-up, the reserved next pick-up past a drop-off; -1: it stops there.
@@ -226,7 +231,8 @@ void add_goal_routes(const Plant& plant, const DistanceTable& distances, const A
   if (agv.goal < 0 || agv.goal == agv.node) return;
   const int penalty = options.overlap_penalty > 0 ? options.overlap_penalty : 2 * options.horizon;
   extra.clear();
-  for (const auto& c : closed_arcs) extra.raise_to(c.arc, kClosedRouteWeight);
+  // Priced closures: the searches weigh a closed arc as d* does (routing/priced_closures.hpp).
+  for (const auto& c : closed_arcs) extra.raise_to(c.arc, closed_arc_search_weight(c, options));
   for (int k = 0; k < options.candidates; ++k) {
     std::vector<int> path =
         row ? guided_shortest_path(plant, *row, agv.node, extra, options.horizon + 1).nodes
@@ -329,15 +335,19 @@ std::vector<CandidateRoute> agv_group(const Plant& plant, const DistanceTable& d
   for (const auto& c : closed_arcs) {
     closed.raise_to(c.arc, 1);
     surcharge.raise_to(c.arc, c.surcharge);
-    scratch.route_closed.raise_to(c.arc, kClosedRouteWeight);
+    scratch.route_closed.raise_to(c.arc, closed_arc_search_weight(c, options));
   }
   const bool rows = closure_rows() && restricted && agv.goal >= 0;
   if (rows) scratch.surcharge_row.compute(agv.goal, surcharge, agv.node);
   WeightedRow* surcharge_row = rows ? &scratch.surcharge_row : nullptr;
   WeightedRow* route_row = nullptr;
   if (rows && !(aware && r.immobile) && agv.goal != agv.node) {
-    scratch.route_row.compute(agv.goal, scratch.route_closed, agv.node);
-    route_row = &scratch.route_row;
+    if (options.priced_closures) {  // the searches weigh closed arcs as d* does: the same row
+      route_row = surcharge_row;
+    } else {
+      scratch.route_row.compute(agv.goal, scratch.route_closed, agv.node);
+      route_row = &scratch.route_row;
+    }
   }
   PrefixSet routes(plant, agv, closed, restricted, aware);
   std::vector<CandidateRoute> group;

@@ -67,6 +67,10 @@ struct CandidateOptions {
   Objective objective = Objective::deadlock_aware;
   // Parts of Objective::deadlock_aware (each can be switched off to measure it).
   bool evasion_routes = true;
+  // The route searches weigh a closed arc by its d* surcharge instead of as forbidden, so the
+  // candidates include the way d* prices best (routing/priced_closures.hpp); routes are still
+  // cut before a closed arc.
+  bool priced_closures = false;
   bool onward_past_pickup = true;  // a goal route that reaches the pick-up goes on towards the drop-off
   // A loaded AGV's next task is reserved for it (the world does that, control/world.hpp) and a
   // goal route that reaches the drop-off goes on towards that task's pick-up.

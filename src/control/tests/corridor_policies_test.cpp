@@ -5,6 +5,7 @@
 #include "control/policies/corridor_map.hpp"
 #include "control/policies/dead_end_stack.hpp"
 #include "control/tests/policy_test_support.hpp"
+#include "plant/generate.hpp"
 #include "routing/candidates.hpp"
 
 namespace agvroute {
@@ -158,6 +159,47 @@ TEST(CorridorFlow, WaitingAtTheClosedEndDrainsTheCorridor) {
   flow.apply(fleet_of(plant, distances, {{7, 61}, {63, 58}, {6, 61}}), d);
   EXPECT_FALSE(closes(d.restrictions[1], top_entry));
   EXPECT_TRUE(closes(d.restrictions[2], bottom_entry));
+}
+
+// Priced closures (routing/priced_closures.hpp) on RHCR's kiva.map (cells (x, y)): the
+// one-cell connector (17, 2) between the station rows y = 1 and y = 3. AGV 0 at (17, 3) goes up
+// through it to (17, 0), so the flow runs up and its top entry is closed. AGV 1 at (20, 1) must
+// go down to (17, 5): through the connector it is 7 arcs plus the closure's surcharge, round
+// the next connector (28, 2) 23 arcs, so d* rates closing up to the connector best. Priced, its
+// best route does that: west along the row to (17, 1), where it waits for the connector. With
+// closed arcs forbidden in the searches, its first search goes round (east, by (28, 2)), and
+// standing still is its best route.
+TEST(CorridorFlow, PricedClosuresLetAnAgvCloseUpToACorridorRunningAgainstIt) {
+  GenerateOptions o;
+  o.family = "kiva";
+  o.width = 3;
+  o.height = 8;
+  const Plant plant = Plant::from_json(generate_plant(o), "kiva");
+  const DistanceTable distances(plant);
+  const CorridorMap map(plant);
+  auto at = [&](int x, int y) {  // the id of the node at cell (x, y)
+    for (int v = 0; v < plant.num_nodes(); ++v)
+      if (plant.node(v).x == x && plant.node(v).y == y) return plant.node(v).id;
+    return -1;
+  };
+  const FleetSnapshot fleet = fleet_of(plant, distances, {{at(17, 3), at(17, 0)}, {at(20, 1), at(17, 5)}});
+  CorridorFlow flow(map, kHorizon, kClosedCost);
+  TrafficDecisions d = decisions_with_ranks({0.5, 0.5});
+  flow.apply(fleet, d);
+  const int top_entry = plant.arc_between(plant.index_of(at(17, 1)), plant.index_of(at(17, 2)));
+  ASSERT_TRUE(closes(d.restrictions[1], top_entry));
+  for (const bool priced : {false, true}) {
+    CandidateOptions options;
+    options.candidates = 1;  // the first search's route alone (further ones may close up by chance)
+    options.priced_closures = priced;
+    const RoutingProblem problem = build_problem(plant, distances, testing::plan_states(fleet, d), options);
+    const auto& group = problem.routes[1];
+    const CandidateRoute best = *std::min_element(group.begin(), group.end(),
+                                                  [](const auto& a, const auto& b) { return a.cost < b.cost; });
+    const std::vector<int> closing_up{at(20, 1), at(19, 1), at(18, 1), at(17, 1)};
+    EXPECT_EQ(best.nodes == closing_up, priced) << "priced " << priced;
+    for (const auto& route : group) EXPECT_FALSE(contains(route.nodes, at(17, 2)));  // never into it
+  }
 }
 
 }  // namespace

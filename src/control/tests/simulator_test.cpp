@@ -136,6 +136,7 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   config.traffic.corridor_flow = false;
   config.traffic.rescue_after = 7;
   config.candidates.onward_past_dropoff = false;
+  config.candidates.priced_closures = true;
   config.dispatch = TaskDispatch::assignment;
   const auto summary = nlohmann::json::parse(summary_json(simulate(plant, *controller, config)).dump());
   const auto& settings = summary.at("settings");
@@ -144,6 +145,7 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   EXPECT_EQ(settings.at("rescue_after"), 7);
   EXPECT_EQ(settings.at("onward_past_dropoff"), false);
   EXPECT_EQ(settings.at("onward_past_pickup"), true);
+  EXPECT_EQ(settings.at("priced_closures"), true);
   EXPECT_EQ(settings.at("dispatch"), "assignment");
   EXPECT_EQ(settings.at("objective"), "deadlock-aware");
 }
