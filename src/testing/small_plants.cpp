@@ -1,5 +1,7 @@
 #include "testing/small_plants.hpp"
 
+#include "plant/generate.hpp"
+
 namespace agvroute::testkit {
 
 Plant corridor_with_pocket() {
@@ -9,6 +11,14 @@ Plant corridor_with_pocket() {
   for (int i = 0; i < 8; ++i) doc["edges"].push_back({{"from", i}, {"to", i + 1}, {"bidirectional", true}});
   doc["edges"].push_back({{"from", 4}, {"to", 9}, {"bidirectional", true}});
   return Plant::from_json(doc, "corridor");
+}
+
+Plant kiva_map() {
+  GenerateOptions o;
+  o.family = "kiva";
+  o.width = 3;
+  o.height = 8;
+  return Plant::from_json(generate_plant(o), "kiva");
 }
 
 }  // namespace agvroute::testkit

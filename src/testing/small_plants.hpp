@@ -8,4 +8,8 @@ namespace agvroute::testkit {
 // beside node 4 (node id = index, x = id, y = 0; the pocket at (4, 1)).
 Plant corridor_with_pocket();
 
+// RHCR's kiva.map, node for node: `plant generate --family kiva --width 3 --height 8`
+// (1,278 nodes, 480 stations; bench lifelong's default plant).
+Plant kiva_map();
+
 }  // namespace agvroute::testkit

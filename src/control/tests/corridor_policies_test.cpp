@@ -5,8 +5,8 @@
 #include "control/policies/corridor_map.hpp"
 #include "control/policies/dead_end_stack.hpp"
 #include "control/tests/policy_test_support.hpp"
-#include "plant/generate.hpp"
 #include "routing/candidates.hpp"
+#include "testing/small_plants.hpp"
 
 namespace agvroute {
 namespace {
@@ -170,11 +170,7 @@ TEST(CorridorFlow, WaitingAtTheClosedEndDrainsTheCorridor) {
 // closed arcs forbidden in the searches, its first search goes round (east, by (28, 2)), and
 // standing still is its best route.
 TEST(CorridorFlow, PricedClosuresLetAnAgvCloseUpToACorridorRunningAgainstIt) {
-  GenerateOptions o;
-  o.family = "kiva";
-  o.width = 3;
-  o.height = 8;
-  const Plant plant = Plant::from_json(generate_plant(o), "kiva");
+  const Plant plant = testkit::kiva_map();
   const DistanceTable distances(plant);
   const CorridorMap map(plant);
   auto at = [&](int x, int y) {  // the id of the node at cell (x, y)

@@ -5,7 +5,7 @@
 
 #include "control/controller.hpp"
 #include "experiments/benchmarks.hpp"
-#include "plant/generate.hpp"
+#include "testing/small_plants.hpp"
 
 using namespace agvroute;
 
@@ -49,11 +49,7 @@ TEST(LifelongBench, CountsPickUpsAndDropOffsAsGoalsAndTheDetourOverTheShortestWa
 }
 
 TEST(LifelongBench, ItsTasksAreTheSimulatorsCompletedTasks) {
-  GenerateOptions o;
-  o.family = "kiva";
-  o.width = 3;
-  o.height = 8;
-  const Plant plant = Plant::from_json(generate_plant(o), "kiva");
+  const Plant plant = testkit::kiva_map();
   const DistanceTable distances(plant);
   SimulationConfig sim;
   sim.agvs = 30;
