@@ -324,8 +324,8 @@ void World::arrive(int t) {
     }
   }
   if (pool_) dispatch(t, free);
-  if (config_.task_swaps) swap_tasks(t);
   else if (reserve_next_tasks_) reserve(t);
+  if (config_.task_swaps) swap_tasks(t);
 }
 
 // SimulationConfig::task_swaps (control/task_swap.hpp). A swap is in the trace as both tasks

@@ -81,3 +81,26 @@ TEST(TaskSwap, AgvsThatWouldMeetHeadOnSwapAndFinishSooner) {
 
 }  // namespace
 }  // namespace agvroute
+
+namespace agvroute {
+namespace {
+
+// Where no swap is made, the run is the run without swaps (the next-task reservations and the
+// routes past the drop-off stay as they are): one AGV has nobody to swap with.
+TEST(TaskSwap, ALoneAgvRunsAsWithoutSwaps) {
+  SimulationConfig config;
+  config.agvs = 1;
+  config.iterations = 60;
+  auto run = [&](bool swaps) {
+    config.task_swaps = swaps;
+    auto controller = make_controller("greedy", {});
+    return simulate(Plant::default_plant(), *controller, config);
+  };
+  const SimulationResult with = run(true), without = run(false);
+  EXPECT_EQ(with.task_swaps, 0);
+  EXPECT_GT(without.completed_tasks, 0);
+  EXPECT_EQ(with.positions, without.positions);
+}
+
+}  // namespace
+}  // namespace agvroute
