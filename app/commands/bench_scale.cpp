@@ -97,6 +97,7 @@ void add_bench_scale_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--threads", flags->threads, "threads building candidates (and annealing); results do not depend on it")
       ->capture_default_str()->check(whole_number(1, kMaxThreads));
+  add_policy_options(*cmd, c.simulation);
   cmd->callback([flags] { run_scale(*flags); });
 }
 

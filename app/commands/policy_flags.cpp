@@ -79,6 +79,10 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
   cmd.add_option("--dispatch-lookahead", config.dispatch_lookahead,
                  "assignment: open tasks in the window beyond one per AGV asking")
       ->capture_default_str()->check(whole_number(0, 10'000));
+  cmd.add_option("--replan-every", config.replan_every,
+                 "period-based solvers: execute this many steps of each plan, then plan again from a fresh snapshot, "
+                 "still H steps ahead (rolling re-planning; 0: once per period, as the paper)")
+      ->capture_default_str()->check(whole_number(0, 100));
 }
 
 }  // namespace agvroute::cli

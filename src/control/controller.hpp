@@ -32,6 +32,9 @@ struct ControllerSetup {
   CandidateOptions candidates;    // the period's problem (horizon = steps per period)
   TrafficPolicyOptions traffic;   // the deadlock-aware objective's traffic policies
   std::filesystem::path dump_problems;  // PeriodController: write each period's problem here (empty: no)
+  // PeriodController: return only this many steps of each plan, so that the world asks again
+  // within the period (rolling re-planning; SimulationConfig::replan_every). 0: the whole period.
+  int replan_every = 0;
 };
 
 // What a controller returns: every AGV's next nodes (indices), the same number of steps for

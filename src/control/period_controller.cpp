@@ -25,6 +25,8 @@ std::string PeriodController::objective() const {
 
 void PeriodController::start(const Plant& plant, const DistanceTable& distances, const ControllerSetup& setup) {
   plant_ = &plant;
+  plan_period_ = -1;
+  replan_ = 0;
   distances_ = &distances;
   setup_ = setup;
   const int n = setup.agvs, horizon = setup.candidates.horizon;
@@ -103,20 +105,25 @@ std::vector<AgvPlanState> PeriodController::plan_states(const FleetSnapshot& fle
   return states;
 }
 
-void PeriodController::dump(const RoutingProblem& problem, int period) const {
-  const auto stem = setup_.dump_problems / fmt::format("{:06d}", period);
+void PeriodController::dump(const RoutingProblem& problem, int period, int replan) const {
+  // A period's later plans (rolling re-planning) get the plan's number after the period's.
+  const std::string name = replan == 0 ? fmt::format("{:06d}", period) : fmt::format("{:06d}-{}", period, replan);
+  const auto stem = setup_.dump_problems / name;
   write_text_file_atomically(stem.string() + ".json", problem.to_json().dump() + "\n");
   write_text_file_atomically(stem.string() + ".lp", to_lp(problem));
 }
 
 PlannedMoves PeriodController::plan(const FleetSnapshot& fleet) {
+  replan_ = fleet.period() == plan_period_ ? replan_ + 1 : 0;
+  plan_period_ = fleet.period();
   const RoutingProblem problem = build_problem(*plant_, *distances_, plan_states(fleet), setup_.candidates);
-  if (!setup_.dump_problems.empty()) dump(problem, fleet.period());
+  if (!setup_.dump_problems.empty()) dump(problem, fleet.period(), replan_);
   PlannedMoves moves;
   moves.problem_size = problem.num_vars();
   const auto solving = std::chrono::steady_clock::now();
-  SolveOutcome outcome =
-      solver_->solve(problem, derive_seed(setup_.seed, seed_stream::period_solve_base + fleet.period()));
+  std::uint64_t seed = derive_seed(setup_.seed, seed_stream::period_solve_base + fleet.period());
+  if (replan_ > 0) seed = derive_seed(seed, static_cast<std::uint64_t>(replan_));
+  SolveOutcome outcome = solver_->solve(problem, seed);
   moves.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - solving).count();
   moves.hit_limit = outcome.hit_limit;
   moves.gap = outcome.gap;
@@ -137,6 +144,9 @@ PlannedMoves PeriodController::plan(const FleetSnapshot& fleet) {
     if (rescue_->apply(fleet, moves))
       moves.solve_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - rescuing).count();
   }
+  // Rolling re-planning: only the first steps are executed; the world asks again after them.
+  if (setup_.replan_every > 0 && setup_.replan_every < horizon)
+    for (std::vector<int>& steps : moves.nodes) steps.resize(setup_.replan_every);
   return moves;
 }
 

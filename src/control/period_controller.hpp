@@ -10,6 +10,10 @@
 //
 // The priority order, as in PIBT: the AGV that has been after its current goal longest goes
 // first; fixed tie-breakers drawn from the seed.
+//
+// Rolling re-planning (ControllerSetup::replan_every = K < H): plan() still plans H steps but
+// returns the first K, so the world asks again within the period; the k-th plan of a period
+// solves with its own seed (derived from the period's) and is dumped as NNNNNN-k.json.
 #include <memory>
 #include <optional>
 #include <vector>
@@ -35,7 +39,7 @@ class PeriodController final : public Controller {
 
  private:
   std::vector<double> priority_ranks(const FleetSnapshot& fleet);
-  void dump(const RoutingProblem& problem, int period) const;
+  void dump(const RoutingProblem& problem, int period, int replan) const;
 
   std::unique_ptr<Solver> solver_;
   const Plant* plant_ = nullptr;
@@ -48,6 +52,7 @@ class PeriodController final : public Controller {
   Parking parking_;
   std::vector<int> goal_since_, last_goal_;
   std::vector<std::uint64_t> tie_;
+  int plan_period_ = -1, replan_ = 0;  // the period of the last plan, and which plan of it (0: the first)
 };
 
 }  // namespace agvroute

@@ -48,10 +48,13 @@ void check_config(const SimulationConfig& config) {
   if (config.candidates.candidates < 1) fail_input("--candidates", "must be at least 1");
   if (config.iterations < 0) fail_input("--iterations", "must be at least 0");
   if (config.settle_periods < 0) fail_input("--settle-periods", "must be at least 0");
+  if (config.replan_every < 0 || config.replan_every > config.candidates.horizon)
+    fail_input("--replan-every", fmt::format("{} steps: must be 0 (once per period) up to the horizon ({})",
+                                             config.replan_every, config.candidates.horizon));
 }
 
 ControllerSetup controller_setup(const SimulationConfig& config) {
-  return {config.agvs, config.seed, config.candidates, config.traffic, config.dump_problems};
+  return {config.agvs, config.seed, config.candidates, config.traffic, config.dump_problems, config.replan_every};
 }
 
 }  // namespace
@@ -202,6 +205,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
       {"dispatch", r.config.dispatch == TaskDispatch::assignment ? "assignment" : "first-come"},
       {"dispatch_lookahead", r.config.dispatch_lookahead},
       {"task_swaps", r.config.task_swaps},
+      {"replan_every", r.config.replan_every},
       {"speed_mps", r.config.speed_mps}};
   if (!r.faults_summary.is_null()) summary["faults"] = r.faults_summary;
   return summary;

@@ -46,6 +46,11 @@ struct SimulationConfig {
   // measured periods only; collisions, fallbacks, solve times, positions and events cover
   // the settling periods too. 0: none.
   int settle_periods = 0;
+  // Rolling re-planning: the world executes this many steps of each plan, then the controller
+  // plans again from a fresh snapshot, still H steps ahead. 0 (the default): the whole period,
+  // one plan per period as in the paper. A period stays H steps for every count (stalls,
+  // deadlocks, the rescue); only the plans come more often. PIBT plans one step at a time anyway.
+  int replan_every = 0;
 };
 
 struct DeadlockMark {

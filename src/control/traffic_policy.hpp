@@ -16,9 +16,10 @@ enum class ParkingMode { off, marked, automatic };
 
 struct TrafficPolicyOptions {
   bool traffic_blocks = true;  // same-direction blocks and last-in-first-out dead ends on single-lane corridors
-  // One direction at a time on single-lane corridors (part of traffic_blocks). With PIBT's plan
-  // among the candidates, switching it off completes more tasks on generated plants
-  // (docs/deadlocks.md, "PIBT's plan as a candidate").
+  // One direction at a time on single-lane corridors (part of traffic_blocks). Switching it off
+  // completes ~20 % more tasks on generated two-way grids and aisles, but on RHCR's kiva.map at
+  // 200 AGVs 40 % fewer goals (docs/deadlocks.md, "The corridor flow, PIBT's plan and rolling
+  // re-planning"), so it stays on.
   bool corridor_flow = true;
   bool dead_end_stack = true;  // a dead end takes AGVs last in, first out (false: one at a time)
   bool sidings = true;         // the yield rule: who gives way in a head-on meeting, and sidings
@@ -30,8 +31,7 @@ struct TrafficPolicyOptions {
   int rescue_after = 3;
   int rescue_hold = 3;
   // PIBT's plan for the period as one more candidate route per AGV (control/pibt_suggestion.hpp).
-  // Off by default: with it on, the brute-force progress test finds a long stall (docs/deadlocks.md).
-  bool pibt_candidates = false;
+  bool pibt_candidates = true;
   // Faults: keep AGVs out of the nodes a broken-down AGV or a blocked resource cuts off from the
   // rest of the plant, even those whose goal is there (control/fault_traps.hpp). Acts only while a
   // fault is active. Also obeyed by PIBT (the pibt solver and the jam rescue).

@@ -33,8 +33,8 @@ void CorridorFlow::choose_flow(const FleetSnapshot& fleet, const TrafficDecision
   int enter = -1;
   if (at_end[0].empty() != at_end[1].empty()) {
     enter = at_end[0].empty() ? 1 : 0;
-  } else if (held_[c][0] != held_[c][1]) {
-    enter = held_[c][0] > held_[c][1] ? 0 : 1;
+  } else if (at_start_[c][0] != at_start_[c][1]) {
+    enter = at_start_[c][0] > at_start_[c][1] ? 0 : 1;
   } else if (flow_to_[c] >= 0) {
     enter = 1 - flow_to_[c];
   } else {
@@ -69,7 +69,7 @@ std::vector<bool> CorridorFlow::close_against_flow(const FleetSnapshot& fleet, T
     decisions.restrictions[i].closed_arcs.push_back({corridor.ends[to].entry_arc, closed_arc_cost_});
   entry_closed[to] = true;
   if (!occupied) return entry_closed;
-  const bool drain = held_[c][to] >= drain_after_;  // waiting at the closed end: let the corridor empty
+  const bool drain = at_start_[c][to] >= drain_after_;  // waiting at the closed end: let the corridor empty
   for (int i = 0; i < fleet.size(); ++i) {
     if (inside(i)) continue;
     if (drain) decisions.restrictions[i].closed_arcs.push_back({corridor.ends[from].entry_arc, closed_arc_cost_});
@@ -80,6 +80,9 @@ std::vector<bool> CorridorFlow::close_against_flow(const FleetSnapshot& fleet, T
 }
 
 void CorridorFlow::apply(const FleetSnapshot& fleet, TrafficDecisions& decisions) {
+  const bool new_period = fleet.period() != counted_period_;
+  counted_period_ = fleet.period();
+  if (new_period) at_start_ = held_;
   const CorridorDemand demand = corridor_demand(map_, fleet, horizon_);
   for (int c = 0; c < static_cast<int>(map_.corridors().size()); ++c) {
     const CorridorMap::Corridor& corridor = map_.corridors()[c];
@@ -90,7 +93,7 @@ void CorridorFlow::apply(const FleetSnapshot& fleet, TrafficDecisions& decisions
     choose_flow(fleet, decisions, c, occupants, demand.requests[c], at_end);
     const std::vector<bool> entry_closed = close_against_flow(fleet, decisions, c, !occupants.empty());
     for (int e = 0; e < 2; ++e) {
-      held_[c][e] = entry_closed[e] && !at_end[e].empty() ? held_[c][e] + 1 : 0;
+      if (new_period) held_[c][e] = entry_closed[e] && !at_end[e].empty() ? held_[c][e] + 1 : 0;
       if (!entry_closed[e] || occupants.empty()) continue;
       int nearest = occupants[0];  // the AGV inside nearest this end is the one in the way
       const int end_position = map_.position(corridor.ends[e].inside);

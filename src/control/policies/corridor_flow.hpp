@@ -24,7 +24,8 @@ class CorridorFlow final : public TrafficPolicy {
  public:
   CorridorFlow(const CorridorMap& map, int horizon, long closed_arc_cost, int drain_after = 2)
       : map_(map), horizon_(horizon), closed_arc_cost_(closed_arc_cost), drain_after_(drain_after),
-        flow_to_(map.corridors().size(), -1), held_(map.corridors().size(), {0, 0}) {}
+        flow_to_(map.corridors().size(), -1), held_(map.corridors().size(), {0, 0}),
+        at_start_(map.corridors().size(), {0, 0}) {}
   void apply(const FleetSnapshot& fleet, TrafficDecisions& decisions) override;
   // The end (0 or 1) corridor c's traffic flows to, or -1 while it is free.
   int flow_to(int c) const { return flow_to_[c]; }
@@ -44,6 +45,10 @@ class CorridorFlow final : public TrafficPolicy {
   int drain_after_;
   std::vector<int> flow_to_;                      // [corridor]
   std::vector<std::array<int, 2>> held_;          // [corridor][end]: periods a requester has waited there
+  // held_ counts periods, not plans: with rolling re-planning (several plans a period) every plan
+  // of a period decides by the count its first plan saw, and only the first plan counts on.
+  std::vector<std::array<int, 2>> at_start_;
+  int counted_period_ = -1;
 };
 
 }  // namespace agvroute

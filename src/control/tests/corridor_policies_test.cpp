@@ -143,20 +143,23 @@ TEST(CorridorFlow, WaitingAtTheClosedEndDrainsTheCorridor) {
   CorridorFlow flow(map, kHorizon, kClosedCost, /*drain_after=*/2);
   // AGV 0 goes up the through aisle x = 6 (58 -> 61); AGV 1 waits at the top (63) to come
   // down; AGV 2 at the bottom junction (6) wants in behind AGV 0.
-  const FleetSnapshot fleet = fleet_of(plant, distances, {{58, 61}, {63, 58}, {6, 61}});
+  const std::vector<AgvAt> agvs = {{58, 61}, {63, 58}, {6, 61}};
   const int bottom_entry = plant.arc_between(plant.index_of(6), plant.index_of(57));
   const int top_entry = plant.arc_between(plant.index_of(63), plant.index_of(62));
   for (int period = 0; period < 3; ++period) {
-    TrafficDecisions d = decisions_with_ranks({0.5, 0.5, 0.5});
-    flow.apply(fleet, d);
-    EXPECT_TRUE(closes(d.restrictions[1], top_entry)) << period;
-    EXPECT_EQ(closes(d.restrictions[2], bottom_entry), period >= 2) << period;
-    EXPECT_FALSE(closes(d.restrictions[0], bottom_entry)) << period;  // never against those inside
-    EXPECT_EQ(d.holder_ahead[1], 0) << period;
+    // Rolling re-planning asks twice a period: the waiting is counted in periods, not plans.
+    for (int plan = 0; plan < 2; ++plan) {
+      TrafficDecisions d = decisions_with_ranks({0.5, 0.5, 0.5});
+      flow.apply(fleet_of(plant, distances, agvs, period), d);
+      EXPECT_TRUE(closes(d.restrictions[1], top_entry)) << period;
+      EXPECT_EQ(closes(d.restrictions[2], bottom_entry), period >= 2) << period << " " << plan;
+      EXPECT_FALSE(closes(d.restrictions[0], bottom_entry)) << period;  // never against those inside
+      EXPECT_EQ(d.holder_ahead[1], 0) << period;
+    }
   }
   // An empty corridor turns to whoever has waited longest.
   TrafficDecisions d = decisions_with_ranks({0.5, 0.5, 0.5});
-  flow.apply(fleet_of(plant, distances, {{7, 61}, {63, 58}, {6, 61}}), d);
+  flow.apply(fleet_of(plant, distances, {{7, 61}, {63, 58}, {6, 61}}, 3), d);
   EXPECT_FALSE(closes(d.restrictions[1], top_entry));
   EXPECT_TRUE(closes(d.restrictions[2], bottom_entry));
 }

@@ -6,9 +6,11 @@
 // made CBC pick another of several equally good plans (exact on all three plants), where the
 // tight QUBO penalties changed sa-onehot's reads, and where deadlock-aware routes began to go on
 // past a pick-up, and again past a drop-off with the next task reserved (greedy, exact and
-// sa-onehot on all three plants, both times); a change of any AGV's position, task or event
-// in any step changes them. When a change of behaviour is intended, rerun with
-// AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and say why in the commit.
+// sa-onehot on all three plants, both times), and where PIBT's plan joined the candidates
+// by default (greedy, exact and sa-onehot on all three plants); a
+// change of any AGV's position, task or event in any step changes them. When a change of
+// behaviour is intended, rerun with AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and
+// say why in the commit.
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -68,17 +70,17 @@ TEST_P(GoldenTraces, StepForStepAsRecorded) {
 
 INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
                          ::testing::Values(
-                             Golden{"default", "greedy", 0xd17e426a454849efull}  /* 302 tasks */,
-                             Golden{"default", "exact", 0x48846ffc9c6d43aeull}  /* 308 tasks */,
-                             Golden{"default", "sa-onehot", 0x68bd423c1ff57d58ull}  /* 303 tasks */,
+                             Golden{"default", "greedy", 0x8c455842fbfcc496ull}  /* 322 tasks */,
+                             Golden{"default", "exact", 0x5b0b45db17a0bfbdull}  /* 321 tasks */,
+                             Golden{"default", "sa-onehot", 0x621532a885436a04ull}  /* 323 tasks */,
                              Golden{"default", "pibt", 0x450141ea150cd9d4ull}  /* 311 tasks */,
-                             Golden{"warehouse-two-way", "greedy", 0xf915d69fc6af027eull}  /* 196 tasks */,
-                             Golden{"warehouse-two-way", "exact", 0x9a8aa790727d11b3ull}  /* 206 tasks */,
-                             Golden{"warehouse-two-way", "sa-onehot", 0xdfb8f55d452898b7ull}  /* 216 tasks */,
+                             Golden{"warehouse-two-way", "greedy", 0x693fa07dcc6ae9d4ull}  /* 191 tasks */,
+                             Golden{"warehouse-two-way", "exact", 0x80a4e829043b9a6cull}  /* 203 tasks */,
+                             Golden{"warehouse-two-way", "sa-onehot", 0xa2f8ffa3d0549a99ull}  /* 214 tasks */,
                              Golden{"warehouse-two-way", "pibt", 0x051e6c7f5c5cc8b7ull}  /* 19 tasks */,
-                             Golden{"mixed", "greedy", 0xec4de7ca9a886b50ull}  /* 180 tasks */,
-                             Golden{"mixed", "exact", 0x3cbbb8621e8f15e3ull}  /* 186 tasks */,
-                             Golden{"mixed", "sa-onehot", 0x190071efc5757879ull}  /* 173 tasks */,
+                             Golden{"mixed", "greedy", 0xb3f7c7ede8fab95full}  /* 191 tasks */,
+                             Golden{"mixed", "exact", 0x93698b96fa8bfff1ull}  /* 197 tasks */,
+                             Golden{"mixed", "sa-onehot", 0x48bfb3764097a50full}  /* 179 tasks */,
                              Golden{"mixed", "pibt", 0xe10543bd3f00f3a6ull}  /* 2 tasks */),
                          [](const auto& info) {
                            std::string name = std::string(info.param.plant) + "_" + info.param.solver;

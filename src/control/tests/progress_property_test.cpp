@@ -25,6 +25,7 @@ using namespace agvroute;
 namespace {
 
 constexpr int kStallBound = 10;
+constexpr int kPlants = 30;  // random small plants, six of each family
 
 // Joint states are node-index vectors; moves enumerate every combination of stay / out-arc.
 class JointSearch {
@@ -157,7 +158,7 @@ GenerateOptions random_plant_options(Rng& rng, int index) {
 TEST(ProgressProperty, NoSolverStaysStuckWhereTheFleetCouldMoveOn) {
   Rng rng(20261215);
   int runs = 0, long_stalls = 0;
-  for (int index = 0; index < 15; ++index) {
+  for (int index = 0; index < kPlants; ++index) {
     GenerateOptions o = random_plant_options(rng, index);
     nlohmann::json doc;
     try {
@@ -199,6 +200,6 @@ TEST(ProgressProperty, NoSolverStaysStuckWhereTheFleetCouldMoveOn) {
       }
     }
   }
-  EXPECT_EQ(runs, 15 * 2 * 4);
+  EXPECT_EQ(runs, kPlants * 2 * 4);
   RecordProperty("long_stalls", long_stalls);
 }

@@ -1,0 +1,87 @@
+// Rolling re-planning (SimulationConfig::replan_every): the world executes the first K steps of
+// each H-step plan and the period controller plans again from a fresh snapshot, so a period of
+// H steps gets H / K plans; every per-period count stays per period.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "control/checker.hpp"
+#include "control/simulator.hpp"
+#include "plant/generate.hpp"
+#include "plant/plant.hpp"
+#include "util/errors.hpp"
+
+using namespace agvroute;
+
+namespace {
+
+int files_in(const std::filesystem::path& dir, const std::string& extension) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) count += entry.path().extension() == extension;
+  return count;
+}
+
+Plant two_way_grid() {
+  GenerateOptions o;
+  o.family = "grid";
+  o.width = 4;
+  o.height = 3;
+  o.seed = 3;
+  const nlohmann::json doc = generate_plant(o);
+  return Plant::from_json(doc, "grid");
+}
+
+}  // namespace
+
+TEST(RollingReplanning, EveryStepGetsItsOwnPlanAndTheRunReplays) {
+  const Plant plant = two_way_grid();
+  const auto dir = std::filesystem::temp_directory_path() / "agvroute_rolling_replanning_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  SimulationConfig config;
+  config.agvs = 6;
+  config.iterations = 20;
+  config.replan_every = 1;
+  config.dump_problems = dir;
+  auto exact = make_controller("exact", {});
+  const SimulationResult rolling = simulate(plant, *exact, config);
+  // Three plans a period: 000000.json, 000000-1.json, 000000-2.json, ...
+  EXPECT_EQ(files_in(dir, ".json"), 3 * config.iterations);
+  EXPECT_TRUE(std::filesystem::exists(dir / "000007-2.json"));
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(rolling.collisions, 0);
+  EXPECT_EQ(rolling.fallbacks, 0);
+  EXPECT_EQ(static_cast<int>(rolling.solve_ms.size()), config.iterations);  // still per period
+  const ReplayReport replay = replay_trace(plant, trace_json(rolling));
+  EXPECT_TRUE(replay.errors.empty()) << replay.errors.front();
+  EXPECT_EQ(replay.completed_tasks, rolling.completed_tasks);
+  EXPECT_GT(rolling.completed_tasks, 0);
+  EXPECT_EQ(summary_json(rolling)["settings"]["replan_every"], 1);
+
+  // Switched off, the run is another one.
+  config.replan_every = 0;
+  config.dump_problems.clear();
+  const SimulationResult once = simulate(plant, *exact, config);
+  EXPECT_NE(once.positions, rolling.positions);
+}
+
+TEST(RollingReplanning, ReplanningEveryHorizonIsPlanningOncePerPeriod) {
+  SimulationConfig config;
+  config.agvs = 12;
+  config.iterations = 40;
+  auto exact = make_controller("exact", {});
+  const SimulationResult once = simulate(Plant::default_plant(), *exact, config);
+  config.replan_every = config.candidates.horizon;
+  const SimulationResult every_horizon = simulate(Plant::default_plant(), *exact, config);
+  EXPECT_EQ(once.positions, every_horizon.positions);
+  EXPECT_EQ(once.completed_tasks, every_horizon.completed_tasks);
+}
+
+TEST(RollingReplanning, MoreStepsThanTheHorizonIsAnInputError) {
+  SimulationConfig config;
+  config.agvs = 2;
+  config.iterations = 1;
+  config.replan_every = config.candidates.horizon + 1;
+  auto greedy = make_controller("greedy", {});
+  EXPECT_THROW(simulate(Plant::default_plant(), *greedy, config), InputError);
+}
