@@ -13,12 +13,15 @@ Plant corridor_with_pocket() {
   return Plant::from_json(doc, "corridor");
 }
 
-Plant kiva_map() {
+Plant generated(const std::string& family, int width, int height, std::uint64_t seed) {
   GenerateOptions o;
-  o.family = "kiva";
-  o.width = 3;
-  o.height = 8;
-  return Plant::from_json(generate_plant(o), "kiva");
+  o.family = family;
+  o.width = width;
+  o.height = height;
+  o.seed = seed;
+  return Plant::from_json(generate_plant(o), family);
 }
+
+Plant kiva_map() { return generated("kiva", 3, 8); }
 
 }  // namespace agvroute::testkit

@@ -7,8 +7,8 @@
 
 #include "control/checker.hpp"
 #include "control/simulator.hpp"
-#include "plant/generate.hpp"
 #include "plant/plant.hpp"
+#include "testing/small_plants.hpp"
 #include "util/errors.hpp"
 
 using namespace agvroute;
@@ -21,20 +21,10 @@ int files_in(const std::filesystem::path& dir, const std::string& extension) {
   return count;
 }
 
-Plant two_way_grid() {
-  GenerateOptions o;
-  o.family = "grid";
-  o.width = 4;
-  o.height = 3;
-  o.seed = 3;
-  const nlohmann::json doc = generate_plant(o);
-  return Plant::from_json(doc, "grid");
-}
-
 }  // namespace
 
 TEST(RollingReplanning, EveryStepGetsItsOwnPlanAndTheRunReplays) {
-  const Plant plant = two_way_grid();
+  const Plant plant = testkit::generated("grid", 4, 3, 3);  // two-way roads
   const auto dir = std::filesystem::temp_directory_path() / "agvroute_rolling_replanning_test";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);

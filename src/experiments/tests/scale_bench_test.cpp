@@ -4,25 +4,13 @@
 #include <string>
 
 #include "experiments/scale_bench.hpp"
-#include "plant/generate.hpp"
+#include "testing/small_plants.hpp"
 
 using namespace agvroute;
 using namespace agvroute::experiments;
 
-namespace {
-
-Plant small_kiva() {
-  GenerateOptions o;
-  o.family = "kiva";
-  o.width = 2;
-  o.height = 3;
-  return Plant::from_json(generate_plant(o), "kiva");
-}
-
-}  // namespace
-
 TEST(ScaleBench, SplitsThePeriodAndComparesWithTheBaseline) {
-  const Plant plant = small_kiva();
+  const Plant plant = testkit::generated("kiva", 2, 3);
   ScaleBenchConfig config;
   config.solvers = {"greedy", "pibt"};
   config.fleets = {8, 16};
@@ -46,7 +34,7 @@ TEST(ScaleBench, SplitsThePeriodAndComparesWithTheBaseline) {
 }
 
 TEST(ScaleBench, SkipsRunsOverTheBudgetAndSaysSo) {
-  const Plant plant = small_kiva();
+  const Plant plant = testkit::generated("kiva", 2, 3);
   ScaleBenchConfig config;
   config.solvers = {"greedy"};
   config.fleets = {4, 40, plant.num_nodes()};
@@ -65,7 +53,7 @@ TEST(ScaleBench, SkipsRunsOverTheBudgetAndSaysSo) {
 TEST(ScaleBench, ShowsWhetherExactProvedEveryPeriodOptimal) {
   // exact's rows say how many periods it did not prove optimal (0 here, well inside its limit);
   // the other solvers prove nothing and show "-".
-  const Plant plant = small_kiva();
+  const Plant plant = testkit::generated("kiva", 2, 3);
   ScaleBenchConfig config;
   config.solvers = {"exact", "greedy"};
   config.fleets = {24};
