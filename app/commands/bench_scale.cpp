@@ -91,6 +91,10 @@ void add_bench_scale_command(CLI::App& app) {
                   "annealers: whole (one problem), components (one per conflict component, AGVs alone take their "
                   "cheapest route) or components-relative; default: each solver's own")
       ->check(one_of({"whole", "components", "components-relative"}));
+  cmd->add_option("--presolve", c.solver_options.presolve,
+                  "exact, annealers by components: drop dominated routes first (true) or not (false); default: "
+                  "true for exact and sa-onehot")
+      ->check(one_of({"true", "false"}));
   cmd->add_option("--closure-rows", c.simulation.candidates.closure_rows,
                   "an AGV with closed arcs gets its goal's distance rows under them as its searches' heuristic; "
                   "false: searches guided by the plant's table (the same routes, slower)")

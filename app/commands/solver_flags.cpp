@@ -41,8 +41,13 @@ void add_solver_options(CLI::App& command, SolverOptions& o) {
   command.add_option("--submission", o.submission,
                      "annealers: whole (the whole problem, as the paper), components (one problem per conflict "
                      "component) or components-relative (and costs relative to each AGV's cheapest route); "
-                     "default: components for sqa-reverse, whole for the others")
+                     "default: components for sa-onehot and sqa-reverse, whole for the others")
       ->check(CLI::IsMember({"whole", "components", "components-relative"}));
+  command.add_option("--presolve", o.presolve,
+                     "exact, annealers by components: true drops every route another route of the same AGV beats in "
+                     "cost and conflicts before solving, which keeps the optimum; false keeps them; default: true for "
+                     "exact and sa-onehot, false for the others")
+      ->check(CLI::IsMember({"true", "false"}));
   command.add_flag("--postprocess", o.postprocess,
                    "annealers: post-process every read with a one-hot descent (classical, not part of the emulation)");
   command.add_option("--penalties", o.penalties,
@@ -62,7 +67,7 @@ void add_solver_options(CLI::App& command, SolverOptions& o) {
 const std::vector<std::string>& solver_flag_names() {
   static const std::vector<std::string> names = {
       "--time-limit", "--reads", "--threads", "--reversal-distance", "--pause-us", "--sweeps-per-us", "--temperature-mk",
-      "--trotter", "--worldline-kappa", "--sweeps", "--anneal-schedule", "--submission", "--postprocess", "--penalties",
+      "--trotter", "--worldline-kappa", "--sweeps", "--anneal-schedule", "--submission", "--presolve", "--postprocess", "--penalties",
       "--no-reinitialize-state", "--reverse-start"};
   return names;
 }

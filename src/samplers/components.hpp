@@ -10,6 +10,10 @@
 //    derive_seed(seed, c), c = 0, 1, ... over the sampled components in AGV order. On a QPU
 //    this is one problem per component, each auto-scaled on its own, so a component's cost
 //    differences are measured against its own penalty scale rather than the largest one.
+//  - presolve (optional): dominated routes are dropped first (routing/dominated_routes.hpp),
+//    and the components are those of the routes left, so they are smaller and fewer; the
+//    dropped routes are 0 in every read, and an initial route that was dropped starts on the
+//    route it was dropped for. The optimum of the whole problem is unchanged.
 //  - relative_costs (optional): each AGV's costs are taken relative to its cheapest route
 //    (d* - low_i, the constant sum_i low_i goes into the offset). Feasible energies are
 //    unchanged; with the legacy penalties the one-hot penalty a then no longer has to outweigh
@@ -45,14 +49,16 @@
 namespace agvroute {
 
 struct ProblemComponent {
-  RoutingProblem problem;      // the component's AGVs only, in order; routes as in the whole problem
+  RoutingProblem problem;      // the component's AGVs only, in order; their (live) routes in the whole problem's order
   std::vector<int> agvs;       // component AGV -> AGV of the whole problem
   std::vector<int> variables;  // component variable -> variable of the whole problem
   double cost_shift = 0;       // with relative_costs: sum of the AGVs' cheapest costs, else 0
 };
 
-// The components of two or more AGVs, in the order of conflict_components().
-std::vector<ProblemComponent> multi_agv_components(const RoutingProblem& problem, bool relative_costs);
+// The components of two or more AGVs, in the order of conflict_components(). With `alive` (one
+// flag per variable) only the live routes are kept and the components are live_components().
+std::vector<ProblemComponent> multi_agv_components(const RoutingProblem& problem, bool relative_costs,
+                                                   const std::vector<char>* alive = nullptr);
 // The QUBO a component is sampled on: the component's penalties under `scheme`, the cost shift
 // in the offset, so that a feasible energy is the component's objective.
 Qubo component_qubo(const ProblemComponent& component, PenaltyScheme scheme = PenaltyScheme::tight);
@@ -75,6 +81,6 @@ struct ComponentSampling {
 ComponentSampling sample_by_components(const RoutingProblem& problem, const Qubo& whole_qubo, int num_reads,
                                        const std::optional<std::vector<std::uint8_t>>& initial, std::uint64_t seed,
                                        bool relative_costs, const ComponentSampler& sampler, int threads = 1,
-                                       PenaltyScheme scheme = PenaltyScheme::tight);
+                                       PenaltyScheme scheme = PenaltyScheme::tight, bool presolve = false);
 
 }  // namespace agvroute

@@ -118,6 +118,7 @@ bool is_reverse_annealer(const std::string& name) { return is_annealer(name) && 
 AnnealerSubmission default_submission(const std::string& name) {
   AnnealerSubmission submission;
   submission.by_components = is_annealer(name) && solver_info(name).by_components;
+  submission.presolve = submission.by_components && solver_info(name).presolve;
   return submission;
 }
 
@@ -125,11 +126,23 @@ AnnealerSubmission submission_for(const std::string& name, const SolverOptions& 
   AnnealerSubmission submission = default_submission(name);
   if (options.submission == "whole") {
     submission.by_components = false;
+    submission.presolve = false;
   } else if (options.submission == "components" || options.submission == "components-relative") {
     submission.by_components = true;
     submission.relative_costs = options.submission == "components-relative";
+    submission.presolve = is_annealer(name) && solver_info(name).presolve;
   } else if (!options.submission.empty()) {
     fail_input("--submission", "\"" + options.submission + "\" is not whole, components or components-relative");
+  }
+  if (options.presolve == "false") {
+    submission.presolve = false;
+  } else if (options.presolve == "true") {
+    if (!submission.by_components)
+      fail_input("--presolve", "drops routes of a problem sampled by components; this one is sampled whole "
+                               "(add --submission components)");
+    submission.presolve = true;
+  } else if (!options.presolve.empty()) {
+    fail_input("--presolve", "\"" + options.presolve + "\" is not true or false");
   }
   submission.polish = submission.polish || options.postprocess;
   return submission;
@@ -137,6 +150,7 @@ AnnealerSubmission submission_for(const std::string& name, const SolverOptions& 
 
 std::string describe(const AnnealerSubmission& s) {
   std::string text = !s.by_components ? "whole problem" : s.relative_costs ? "by components, relative costs" : "by components";
+  if (s.by_components && s.presolve) text += ", dominated routes dropped";
   if (s.polish) text += ", + one-hot descent";
   return text;
 }
@@ -169,7 +183,7 @@ AnnealerRun run_annealer(const std::string& name, const RoutingProblem& problem,
           if (submission.polish) polish_sample_set(component.problem, part, set);
           return set;
         },
-        options.threads, penalties);
+        options.threads, penalties, submission.presolve);
     run.samples = std::move(sampling.samples);
     run.plan = std::move(sampling.best);
   } else {

@@ -43,10 +43,12 @@ struct AnnealerRun {
 struct AnnealerSubmission {
   bool by_components = false;   // one problem per conflict component (samplers/components.hpp)
   bool relative_costs = false;  // with by_components: costs relative to each AGV's cheapest route
+  bool presolve = false;        // with by_components: dominated routes dropped first (routing/dominated_routes.hpp)
   // Post-processing, not emulation: every read gets a one-hot descent (samplers/polish.hpp).
   bool polish = false;
 };
-// By components where the registry says so (sqa-reverse), else the whole problem.
+// By components where the registry says so (sa-onehot, sqa-reverse), else the whole problem;
+// by components with the presolve where it says so (sa-onehot).
 AnnealerSubmission default_submission(const std::string& name);
 // The default, overridden by options.submission and options.postprocess; InputError on a bad one.
 AnnealerSubmission submission_for(const std::string& name, const SolverOptions& options);

@@ -38,11 +38,7 @@ struct ExactResult {
 };
 
 // CBC (COIN-OR branch and cut) through its C++ API.
-//  1. Presolve (options.presolve): route r of an AGV is dropped when another remaining route s
-//     of the same AGV costs no more (ties: the earlier of the two by (cost, index) stays) and
-//     every route of another AGV that s shares a claim with, r shares one with too: swapping r
-//     for s in any plan keeps it feasible and no worse. Repeated until nothing changes, since
-//     dropping routes of one AGV shrinks the conflicts of its neighbours' routes.
+//  1. Presolve (options.presolve): dominated routes are dropped (routing/dominated_routes.hpp).
 //  2. The remaining routes are split into independent conflict components; an AGV alone takes
 //     its cheapest route, and every component of two or more AGVs becomes one MILP with one row
 //     per (resource, step) shared by two or more AGVs (a clique row; duplicates dropped), the

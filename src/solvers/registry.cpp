@@ -34,7 +34,11 @@ class GreedySolver final : public Solver {
 
 class ExactSolver final : public Solver {
  public:
-  explicit ExactSolver(const SolverOptions& o) { options_.time_limit_s = o.time_limit_s; options_.threads = o.threads; }
+  explicit ExactSolver(const SolverOptions& o) {
+    options_.time_limit_s = o.time_limit_s;
+    options_.threads = o.threads;
+    options_.presolve = o.presolve != "false";
+  }
   std::string name() const override { return "exact"; }
   SolveOutcome solve(const RoutingProblem& problem, std::uint64_t) override {
     ExactResult result = solve_exact(problem, options_);
@@ -62,8 +66,8 @@ struct Entry {
 
 // The annealers' flags: every annealer reads the common ones, reverse ones the reverse ones.
 std::vector<std::string> annealer_flags(SamplerKind sampler, bool reverse) {
-  std::vector<std::string> flags{"--reads", "--threads", "--anneal-schedule", "--submission", "--postprocess",
-                                 "--penalties"};
+  std::vector<std::string> flags{"--reads", "--threads", "--anneal-schedule", "--submission", "--presolve",
+                                 "--postprocess", "--penalties"};
   if (sampler == SamplerKind::sqa)
     flags.insert(flags.end(), {"--sweeps-per-us", "--temperature-mk", "--trotter", "--worldline-kappa"});
   else
@@ -73,8 +77,9 @@ std::vector<std::string> annealer_flags(SamplerKind sampler, bool reverse) {
 }
 
 Entry annealer(const std::string& name, SamplerKind sampler, bool reverse, bool by_components = false,
-               const std::string& start = "greedy") {
-  SolverInfo info{name, SolverKind::annealer, sampler, reverse, by_components, annealer_flags(sampler, reverse), start};
+               const std::string& start = "greedy", bool presolve = false) {
+  SolverInfo info{name,  SolverKind::annealer, sampler, reverse, by_components, annealer_flags(sampler, reverse),
+                  start, presolve};
   return {info, [](const SolverInfo& i, const SolverOptions& o) { return make_annealer(i, o); }};
 }
 
@@ -92,11 +97,13 @@ const std::vector<Entry>& entries() {
        }},
       {{"greedy-paper", SolverKind::heuristic, SamplerKind::none, false, false, {}},
        [](const SolverInfo&, const SolverOptions&) { return std::make_unique<GreedySolver>("greedy-paper", greedy_paper_plan); }},
-      {{"exact", SolverKind::exact, SamplerKind::none, false, false, {"--time-limit", "--threads"}},
+      {{"exact", SolverKind::exact, SamplerKind::none, false, false, {"--time-limit", "--threads", "--presolve"}},
        [](const SolverInfo&, const SolverOptions& o) { return std::make_unique<ExactSolver>(o); }},
       annealer("sa", SamplerKind::sa, false),
       annealer("sa-reverse", SamplerKind::sa, true),
-      annealer("sa-onehot", SamplerKind::sa_onehot, false),
+      // By components after the presolve: 4x faster than the whole problem at 2,000 AGVs and
+      // closer to the optimum (docs/bench/scale.md, "sa-onehot by components after the presolve").
+      annealer("sa-onehot", SamplerKind::sa_onehot, false, /*by_components=*/true, "greedy", /*presolve=*/true),
       annealer("sa-onehot-reverse", SamplerKind::sa_onehot, true),
       annealer("sqa-forward", SamplerKind::sqa, false),
       annealer("sqa-reverse", SamplerKind::sqa, true, /*by_components=*/true),

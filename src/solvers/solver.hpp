@@ -31,6 +31,9 @@ struct SolverOptions {
   // How an annealer is given a period (solvers/annealers.hpp): "" = the solver's own way,
   // "whole", "components" or "components-relative".
   std::string submission;
+  // Drop dominated routes first (routing/dominated_routes.hpp): "" = the solver's own (exact and
+  // sa-onehot: yes), "true" or "false". Annealers only by components.
+  std::string presolve;
   bool postprocess = false;        // annealers: one-hot descent of every read (classical, not emulation)
   std::string penalties = "tight"; // annealers: QUBO penalty weights, "tight" or "legacy" (routing/qubo.hpp)
 };
@@ -68,6 +71,7 @@ struct SolverInfo {
   bool by_components = false;  // annealers: one problem per conflict component unless told otherwise
   std::vector<std::string> options;  // the command-line flags of SolverOptions it reads
   std::string start = "greedy";      // reverse annealers: the heuristic whose plan they start from
+  bool presolve = false;       // annealers by components: dominated routes dropped first unless told otherwise
   bool yields_samples() const { return kind == SolverKind::annealer; }
 };
 

@@ -7,7 +7,8 @@
 // tight QUBO penalties changed sa-onehot's reads, and where deadlock-aware routes began to go on
 // past a pick-up, and again past a drop-off with the next task reserved (greedy, exact and
 // sa-onehot on all three plants, both times), and where PIBT's plan joined the candidates
-// by default (greedy, exact and sa-onehot on all three plants); a
+// by default (greedy, exact and sa-onehot on all three plants), and where sa-onehot began to
+// plan by conflict components after the presolve of dominated routes (sa-onehot, all three); a
 // change of any AGV's position, task or event in any step changes them. When a change of
 // behaviour is intended, rerun with AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and
 // say why in the commit.
@@ -72,15 +73,15 @@ INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
                          ::testing::Values(
                              Golden{"default", "greedy", 0x8c455842fbfcc496ull}  /* 322 tasks */,
                              Golden{"default", "exact", 0x5b0b45db17a0bfbdull}  /* 321 tasks */,
-                             Golden{"default", "sa-onehot", 0x621532a885436a04ull}  /* 323 tasks */,
+                             Golden{"default", "sa-onehot", 0x666df4a2c1469fa9ull}  /* 322 tasks */,
                              Golden{"default", "pibt", 0x450141ea150cd9d4ull}  /* 311 tasks */,
                              Golden{"warehouse-two-way", "greedy", 0x693fa07dcc6ae9d4ull}  /* 191 tasks */,
                              Golden{"warehouse-two-way", "exact", 0x80a4e829043b9a6cull}  /* 203 tasks */,
-                             Golden{"warehouse-two-way", "sa-onehot", 0xa2f8ffa3d0549a99ull}  /* 214 tasks */,
+                             Golden{"warehouse-two-way", "sa-onehot", 0x32dfc43f434e1345ull}  /* 210 tasks */,
                              Golden{"warehouse-two-way", "pibt", 0x051e6c7f5c5cc8b7ull}  /* 19 tasks */,
                              Golden{"mixed", "greedy", 0xb3f7c7ede8fab95full}  /* 191 tasks */,
                              Golden{"mixed", "exact", 0x93698b96fa8bfff1ull}  /* 197 tasks */,
-                             Golden{"mixed", "sa-onehot", 0x48bfb3764097a50full}  /* 179 tasks */,
+                             Golden{"mixed", "sa-onehot", 0x6e7081fb4bdf6bb5ull}  /* 194 tasks */,
                              Golden{"mixed", "pibt", 0xe10543bd3f00f3a6ull}  /* 2 tasks */),
                          [](const auto& info) {
                            std::string name = std::string(info.param.plant) + "_" + info.param.solver;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 
+#include "routing/dominated_routes.hpp"
 #include "routing/qubo.hpp"
 #include "samplers/components.hpp"
 #include "samplers/metrics.hpp"
@@ -310,4 +311,89 @@ TEST(PolishDescent, PairMoveUndoesAJamThatSingleMovesCannot) {
   EXPECT_EQ(onehot_descent(problem, SparseQubo(qubo), x.data()), 1);
   EXPECT_EQ(from_variables(problem, x), (Assignment{2, 1}));
   EXPECT_DOUBLE_EQ(qubo.energy(x), enumerated_minimum(problem));
+}
+
+TEST(ComponentsSampling, PresolveKeepsTheOptimumAndSamplesOnlyLiveRoutes) {
+  // Each component solved by enumeration: the joined plan must be the whole problem's optimum,
+  // with the dominated routes 0 in every read, on fewer variables than without the presolve.
+  int reduced = 0, smaller = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const RoutingProblem problem = multi_component_problem(seed, 3, 3);
+    const DominatedRoutes dominated = drop_dominated_routes(problem);
+    reduced += !dominated.drops.empty();
+    int sampled_variables = 0;
+    const ComponentSampling run = sample_by_components(
+        problem, build_qubo(problem), 2, std::nullopt, seed, false,
+        [&](const ProblemComponent& c, const Qubo&, const std::optional<std::vector<std::uint8_t>>&, std::uint64_t,
+            int) {
+          for (int v : c.variables) EXPECT_TRUE(dominated.alive[v]) << "seed " << seed;
+          sampled_variables += c.problem.num_vars();
+          const auto optimum = enumerate_optimum(c.problem);
+          EXPECT_TRUE(optimum.has_value());
+          SampleSet set;
+          set.num_variables = c.problem.num_vars();
+          for (int k = 0; k < 2; ++k) set.append(to_variables(c.problem, *optimum), 0);
+          return set;
+        },
+        1, PenaltyScheme::tight, /*presolve=*/true);
+    const Assignment plan = from_variables(problem, run.best);
+    ASSERT_TRUE(is_feasible(problem, plan)) << "seed " << seed;
+    EXPECT_DOUBLE_EQ(objective(problem, plan), enumerated_minimum(problem)) << "seed " << seed;
+    for (int k = 0; k < 2; ++k)
+      for (int v = 0; v < problem.num_vars(); ++v)
+        if (!dominated.alive[v]) EXPECT_EQ(run.samples.row_data(k)[v], 0) << "seed " << seed << " variable " << v;
+    int whole_variables = 0;
+    for (const auto& c : multi_agv_components(problem, false)) whole_variables += c.problem.num_vars();
+    EXPECT_LE(sampled_variables, whole_variables);
+    smaller += sampled_variables < whole_variables;
+    EXPECT_EQ(run.samples.info["presolved_routes"], dominated.drops.size());
+  }
+  EXPECT_GT(reduced, 20);  // the presolve is exercised, not only harmless
+  EXPECT_GT(smaller, 20);
+}
+
+TEST(ComponentsSampling, PresolveMovesADroppedInitialRouteToTheOneKept) {
+  // Two AGVs; AGV 0's route 1 costs more than its route 0 and meets AGV 1 wherever route 0
+  // does (and more): the presolve drops it, and a reverse start on it begins on route 0.
+  RoutingProblem problem;
+  problem.horizon = 2;
+  problem.agv_ids = {0, 1};
+  auto route = [](double cost, std::vector<std::int64_t> claims) {
+    CandidateRoute r;
+    r.nodes = {1, 2};
+    r.cost = cost;
+    r.claims = std::move(claims);
+    return r;
+  };
+  problem.routes = {{route(1, {10, 11}), route(3, {10, 12})}, {route(1, {10, 20}), route(2, {30, 31})}};
+  problem.finalize();
+  const DominatedRoutes dominated = drop_dominated_routes(problem);
+  ASSERT_FALSE(dominated.alive[1]);
+  EXPECT_EQ(dominated.kept_instead(1), 0);
+  const std::vector<std::uint8_t> start = to_variables(problem, Assignment{1, 1});
+  const ComponentSampling run = sample_by_components(
+      problem, build_qubo(problem), 1, start, 3, false,
+      [&](const ProblemComponent& c, const Qubo&, const std::optional<std::vector<std::uint8_t>>& initial,
+          std::uint64_t, int) {
+        EXPECT_TRUE(initial.has_value());
+        SampleSet set;
+        set.num_variables = c.problem.num_vars();
+        set.append(*initial, 0);
+        return set;
+      },
+      1, PenaltyScheme::tight, /*presolve=*/true);
+  EXPECT_EQ(from_variables(problem, run.best), (Assignment{0, 1}));
+}
+
+TEST(ComponentsSampling, SaOnehotPlansByComponentsWithThePresolveByDefault) {
+  const AnnealerSubmission submission = default_submission("sa-onehot");
+  EXPECT_TRUE(submission.by_components);
+  EXPECT_TRUE(submission.presolve);
+  SolverOptions options;
+  options.presolve = "false";
+  EXPECT_FALSE(submission_for("sa-onehot", options).presolve);
+  options.presolve = "true";
+  options.submission = "whole";
+  EXPECT_THROW(submission_for("sa-onehot", options), InputError);
+  EXPECT_FALSE(default_submission("sa").by_components);
 }
