@@ -83,6 +83,10 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
                  "period-based solvers: execute this many steps of each plan, then plan again from a fresh snapshot, "
                  "still H steps ahead (rolling re-planning; 0: once per period, as the paper)")
       ->capture_default_str()->check(whole_number(0, 100));
+  cmd.add_option("--component-fallback", config.component_fallback,
+                 "period-based solvers: a plan that breaks a constraint takes the greedy plan's routes only in the "
+                 "conflict components where it does; false: the greedy plan for the whole period, as the paper")
+      ->capture_default_str();
 }
 
 }  // namespace agvroute::cli

@@ -59,7 +59,10 @@ void run_simulate(const SimulateFlags& flags) {
   fmt::print("  completed tasks   {}\n", result.completed_tasks);
   fmt::print("  working rate      {:.1f} %\n", 100 * result.working_rate);
   fmt::print("  collisions        {}\n", result.collisions);
-  fmt::print("  fallbacks         {}\n", result.fallbacks);
+  fmt::print("  fallbacks         {} periods{}\n", result.fallbacks,
+             config.component_fallback && result.fallbacks > 0
+                 ? fmt::format(" ({} conflict components took greedy's routes)", result.fallback_components)
+                 : "");
   fmt::print("  max stall         {} periods\n", result.max_stall_periods);
   fmt::print("  deadlocks         {} detected, {} resolved\n", result.deadlocks_detected, result.deadlocks_resolved);
   if (config.faults.any())

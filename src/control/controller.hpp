@@ -35,6 +35,10 @@ struct ControllerSetup {
   // PeriodController: return only this many steps of each plan, so that the world asks again
   // within the period (rolling re-planning; SimulationConfig::replan_every). 0: the whole period.
   int replan_every = 0;
+  // PeriodController: a plan that breaks a constraint takes the greedy plan's routes only in the
+  // conflict components where it does (control/component_fallback.hpp); false: in the whole
+  // period, as the paper (SimulationConfig::component_fallback).
+  bool component_fallback = true;
 };
 
 // What a controller returns: every AGV's next nodes (indices), the same number of steps for
@@ -43,7 +47,8 @@ struct PlannedMoves {
   std::vector<std::vector<int>> nodes;  // [agv][step - 1]
   double solve_ms = 0;     // time spent planning (the solver, or PIBT's step)
   int problem_size = 0;    // candidate routes offered (0 when no problem was built)
-  bool fallback = false;   // the solver's plan broke a constraint; the greedy plan was used
+  bool fallback = false;   // the solver's plan broke a constraint; the greedy plan was used (where it did)
+  int fallback_components = 0;  // with ControllerSetup::component_fallback: the components that took greedy's routes
   bool hit_limit = false;  // the solver stopped on a time limit
   double gap = 0;          // its relative optimality gap then (SolveOutcome::gap)
   int steps() const { return nodes.empty() ? 0 : static_cast<int>(nodes.front().size()); }

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "control/component_fallback.hpp"
 #include "control/policies/corridor_flow.hpp"
 #include "control/policies/dead_end_stack.hpp"
 #include "control/policies/fault_obstacles.hpp"
@@ -129,8 +130,11 @@ PlannedMoves PeriodController::plan(const FleetSnapshot& fleet) {
   moves.gap = outcome.gap;
   Assignment plan = std::move(outcome.assignment);
   if (!is_feasible(problem, plan)) {
-    plan = greedy_plan(problem);
     moves.fallback = true;
+    if (setup_.component_fallback)
+      moves.fallback_components = replace_broken_components(problem, plan, greedy_plan(problem));
+    else
+      plan = greedy_plan(problem);
   }
   const int horizon = setup_.candidates.horizon;
   for (int i = 0; i < fleet.size(); ++i) {

@@ -3,7 +3,9 @@
 //
 //   snapshot -> priority order -> traffic policies (control/policies/, deadlock-aware objective
 //   only) -> route restrictions -> build_problem (routing/candidates.hpp) -> Solver -> plan;
-//   a plan that breaks a constraint is replaced by the greedy plan (counted as a fallback);
+//   a plan that breaks a constraint is replaced by the greedy plan in each conflict component
+//   where it does (control/component_fallback.hpp; ControllerSetup::component_fallback = false:
+//   in the whole period, as the paper), counted as a fallback;
 //   -> the jam rescue (control/jam_rescue.hpp, deadlock-aware objective only): when an AGV has
 //   stood too long, PIBT plans the period with the stuck AGVs first and everyone else keeping
 //   the optimiser's plan unless pushed.

@@ -54,7 +54,8 @@ void check_config(const SimulationConfig& config) {
 }
 
 ControllerSetup controller_setup(const SimulationConfig& config) {
-  return {config.agvs, config.seed, config.candidates, config.traffic, config.dump_problems, config.replan_every};
+  return {config.agvs,          config.seed,         config.candidates,        config.traffic,
+          config.dump_problems, config.replan_every, config.component_fallback};
 }
 
 }  // namespace
@@ -96,6 +97,7 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
       solve_ms += moves.solve_ms;
       problem_size += moves.problem_size;
       result.fallbacks += moves.fallback;
+      result.fallback_components += moves.fallback_components;
       result.limit_hits += moves.hit_limit;
       result.worst_gap = std::max(result.worst_gap, moves.gap);
       world.follow(fleet, moves);
@@ -170,6 +172,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
           {"working_rate", r.working_rate},
           {"collisions", r.collisions},
           {"fallbacks", r.fallbacks},
+          {"fallback_components", r.fallback_components},
           {"task_swaps_made", r.task_swaps},
           {"limit_hits", r.limit_hits},
           {"worst_gap", r.worst_gap},
@@ -206,6 +209,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
       {"dispatch_lookahead", r.config.dispatch_lookahead},
       {"task_swaps", r.config.task_swaps},
       {"replan_every", r.config.replan_every},
+      {"component_fallback", r.config.component_fallback},
       {"speed_mps", r.config.speed_mps}};
   if (!r.faults_summary.is_null()) summary["faults"] = r.faults_summary;
   return summary;

@@ -51,6 +51,10 @@ struct SimulationConfig {
   // one plan per period as in the paper. A period stays H steps for every count (stalls,
   // deadlocks, the rescue); only the plans come more often. PIBT plans one step at a time anyway.
   int replan_every = 0;
+  // A plan that breaks a constraint takes the greedy plan's routes only in the conflict
+  // components where it does (control/component_fallback.hpp; the default); false: the greedy
+  // plan for the whole period, as the paper (its experiments set false).
+  bool component_fallback = true;
 };
 
 struct DeadlockMark {
@@ -71,7 +75,8 @@ struct SimulationResult {
   int completed_tasks = 0;
   double working_rate = 0;
   int collisions = 0;
-  int fallbacks = 0;
+  int fallbacks = 0;            // periods whose solver plan broke a constraint
+  int fallback_components = 0;  // with component_fallback: conflict components that took greedy's routes
   int task_swaps = 0;        // exchanges made by SimulationConfig::task_swaps
   int limit_hits = 0;        // periods where the solver stopped on a time limit
   double worst_gap = 0;      // the largest relative optimality gap left by such a stop

@@ -101,6 +101,7 @@ void run_table(const TableConfig& config, const RunContext& context) {
     sim.agvs = config.agvs;
     sim.iterations = config.periods;
     sim.candidates = paper_candidates();
+    sim.component_fallback = false;  // the paper's rule: an infeasible plan gives way to greedy's for the period
     sim.seed = job.seed;
     sim.start_nodes = scenario.start_ids;
     sim.tasks = scenario.tasks;
