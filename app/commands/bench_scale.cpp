@@ -93,7 +93,7 @@ void add_bench_scale_command(CLI::App& app) {
       ->check(one_of({"whole", "components", "components-relative"}));
   cmd->add_option("--presolve", c.solver_options.presolve,
                   "exact, annealers by components: drop dominated routes first (true) or not (false); default: "
-                  "true for exact and sa-onehot")
+                  "true for exact, sa-onehot and sqa-reverse")
       ->check(one_of({"true", "false"}));
   cmd->add_option("--closure-rows", c.simulation.candidates.closure_rows,
                   "an AGV with closed arcs gets its goal's distance rows under them as its searches' heuristic; "

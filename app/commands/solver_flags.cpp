@@ -46,7 +46,7 @@ void add_solver_options(CLI::App& command, SolverOptions& o) {
   command.add_option("--presolve", o.presolve,
                      "exact, annealers by components: true drops every route another route of the same AGV beats in "
                      "cost and conflicts before solving, which keeps the optimum; false keeps them; default: true for "
-                     "exact and sa-onehot, false for the others")
+                     "exact, sa-onehot and sqa-reverse, false for the others")
       ->check(CLI::IsMember({"true", "false"}));
   command.add_flag("--postprocess", o.postprocess,
                    "annealers: post-process every read with a one-hot descent (classical, not part of the emulation)");

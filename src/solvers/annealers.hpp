@@ -48,7 +48,7 @@ struct AnnealerSubmission {
   bool polish = false;
 };
 // By components where the registry says so (sa-onehot, sqa-reverse), else the whole problem;
-// by components with the presolve where it says so (sa-onehot).
+// by components with the presolve where it says so (sa-onehot, sqa-reverse).
 AnnealerSubmission default_submission(const std::string& name);
 // The default, overridden by options.submission and options.postprocess; InputError on a bad one.
 AnnealerSubmission submission_for(const std::string& name, const SolverOptions& options);

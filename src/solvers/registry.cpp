@@ -106,8 +106,11 @@ const std::vector<Entry>& entries() {
       annealer("sa-onehot", SamplerKind::sa_onehot, false, /*by_components=*/true, "greedy", /*presolve=*/true),
       annealer("sa-onehot-reverse", SamplerKind::sa_onehot, true),
       annealer("sqa-forward", SamplerKind::sqa, false),
-      annealer("sqa-reverse", SamplerKind::sqa, true, /*by_components=*/true),
-      annealer("sqa-reverse-greedy-paper", SamplerKind::sqa, true, /*by_components=*/true, "greedy-paper"),
+      // The presolve: 3x fewer fallbacks in bench robustness and the optimum in 100 % of bench
+      // quality's periods (98.3 % without); docs/deadlocks.md, "Falling back by conflict components".
+      annealer("sqa-reverse", SamplerKind::sqa, true, /*by_components=*/true, "greedy", /*presolve=*/true),
+      annealer("sqa-reverse-greedy-paper", SamplerKind::sqa, true, /*by_components=*/true, "greedy-paper",
+               /*presolve=*/true),
   };
   return table;
 }

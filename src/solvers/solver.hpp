@@ -32,7 +32,7 @@ struct SolverOptions {
   // "whole", "components" or "components-relative".
   std::string submission;
   // Drop dominated routes first (routing/dominated_routes.hpp): "" = the solver's own (exact and
-  // sa-onehot: yes), "true" or "false". Annealers only by components.
+  // the annealers by components by default: yes), "true" or "false". Annealers only by components.
   std::string presolve;
   bool postprocess = false;        // annealers: one-hot descent of every read (classical, not emulation)
   std::string penalties = "tight"; // annealers: QUBO penalty weights, "tight" or "legacy" (routing/qubo.hpp)

@@ -29,7 +29,7 @@ TEST(BenchQualityCli, PrintsOneRowPerSolver) {
   EXPECT_NE(r.output.find("| exact | time limit 10 s | " + n + " | 100.0 % |"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("| greedy | - | " + n + " | "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("| sqa-reverse | 3 reads"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("by components, + one-hot descent"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("by components, dominated routes dropped, + one-hot descent"), std::string::npos) << r.output;
 }
 
 TEST(BenchQualityCli, BadSubmissionIsAnInputError) {
