@@ -72,6 +72,18 @@ bool one_hot(const RoutingProblem& problem, const std::uint8_t* x) {
   return true;
 }
 
+// A component sampler whose every read is the component's part of the initial state.
+ComponentSampler returns_its_start(int reads) {
+  return [reads](const ProblemComponent& c, const Qubo&, const std::optional<std::vector<std::uint8_t>>& initial,
+                 std::uint64_t, int) {
+    EXPECT_TRUE(initial.has_value());
+    SampleSet set;
+    set.num_variables = c.problem.num_vars();
+    for (int k = 0; k < reads; ++k) set.append(*initial, 0);
+    return set;
+  };
+}
+
 SolverOptions sqa_options(int reads, int threads = 1) {
   SolverOptions options;
   options.reads = reads;
@@ -164,14 +176,7 @@ TEST(ComponentsSampling, LoneAgvKeepsACheapestInitialRoute) {
   start[begin + 2] = 1;  // the second of the cheapest routes
   const ComponentSampling run = sample_by_components(
       problem, build_qubo(problem), 2, start, 1, false,
-      [&](const ProblemComponent& c, const Qubo&, const std::optional<std::vector<std::uint8_t>>& initial,
-          std::uint64_t, int) {
-        EXPECT_TRUE(initial.has_value());
-        SampleSet set;
-        set.num_variables = c.problem.num_vars();
-        for (int k = 0; k < 2; ++k) set.append(*initial, 0);
-        return set;
-      });
+      returns_its_start(2));
   EXPECT_EQ(run.samples.sample(0), start);
   EXPECT_EQ(run.best, start);
 }
@@ -379,15 +384,7 @@ TEST(ComponentsSampling, PresolveMovesADroppedInitialRouteToTheOneKept) {
   const std::vector<std::uint8_t> start = to_variables(problem, Assignment{1, 1});
   const ComponentSampling run = sample_by_components(
       problem, build_qubo(problem), 1, start, 3, false,
-      [&](const ProblemComponent& c, const Qubo&, const std::optional<std::vector<std::uint8_t>>& initial,
-          std::uint64_t, int) {
-        EXPECT_TRUE(initial.has_value());
-        SampleSet set;
-        set.num_variables = c.problem.num_vars();
-        set.append(*initial, 0);
-        return set;
-      },
-      1, PenaltyScheme::tight, /*presolve=*/true);
+      returns_its_start(1), 1, PenaltyScheme::tight, /*presolve=*/true);
   EXPECT_EQ(from_variables(problem, run.best), (Assignment{0, 1}));
 }
 
