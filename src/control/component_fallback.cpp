@@ -15,12 +15,13 @@ int replace_broken_components(const RoutingProblem& problem, Assignment& plan, c
     return static_cast<int>(conflict_components(problem).size());
   }
   // The AGVs without a single route of their own, and both AGVs of every shared claim.
-  std::vector<char> broken(n, 0);
-  for (int i = 0; i < n; ++i)
-    if (plan[i] < 0 || plan[i] >= problem.group_size(i)) broken[i] = 1;
   auto chosen = [&](int i) { return plan[i] >= 0 && plan[i] < problem.group_size(i) ? problem.group_begin[i] + plan[i] : -1; };
+  std::vector<char> broken(n, 0);
   for (int i = 0; i < n; ++i) {
-    if (chosen(i) < 0) continue;
+    if (chosen(i) < 0) {
+      broken[i] = 1;
+      continue;
+    }
     for (const auto& c : problem.conflicts[chosen(i)])
       if (chosen(problem.agv_of[c.var]) == c.var) broken[i] = broken[problem.agv_of[c.var]] = 1;
   }
