@@ -32,6 +32,13 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
   cmd.add_option("--corridor-flow", config.traffic.corridor_flow,
                  "deadlock-aware: one direction at a time on single-lane corridors (with --traffic-blocks)")
       ->capture_default_str();
+  cmd.add_option("--corridor-flow-contested", config.traffic.corridor_flow_contested,
+                 "deadlock-aware: a corridor gets a flow only once the traffic contests it (AGVs face each other "
+                 "at or in it in two periods at most 3 apart); false: every corridor in use has one")
+      ->capture_default_str();
+  cmd.add_option("--corridor-flow-memory", config.traffic.corridor_flow_memory,
+                 "deadlock-aware: periods a contested corridor keeps its flow after its last contest")
+      ->capture_default_str()->check(whole_number(1, 1'000'000));
   cmd.add_option("--priced-closures", config.candidates.priced_closures,
                  "deadlock-aware: route searches weigh a closed arc by its d* surcharge instead of as forbidden "
                  "(routes are still cut before it)")

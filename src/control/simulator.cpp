@@ -197,6 +197,8 @@ nlohmann::json summary_json(const SimulationResult& r) {
       {"priority_weight", c.priority},
       {"traffic_blocks", t.traffic_blocks},
       {"corridor_flow", t.corridor_flow},
+      {"corridor_flow_contested", t.corridor_flow_contested},
+      {"corridor_flow_memory", t.corridor_flow_memory},
       {"dead_end_stack", t.dead_end_stack},
       {"sidings", t.sidings},
       {"rescue_after", t.rescue_after},

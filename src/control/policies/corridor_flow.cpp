@@ -79,6 +79,18 @@ std::vector<bool> CorridorFlow::close_against_flow(const FleetSnapshot& fleet, T
   return entry_closed;
 }
 
+bool CorridorFlow::contested(const FleetSnapshot& fleet, const std::vector<int>& occupants,
+                             const std::vector<std::vector<CorridorRequest>>& at_end) const {
+  std::array<bool, 2> near = {false, false};  // somebody on the junction in front of the end, heading in
+  for (int e = 0; e < 2; ++e)
+    for (const CorridorRequest& r : at_end[e]) near[e] = near[e] || r.distance <= 1;
+  if (occupants.empty()) return near[0] && near[1];
+  std::array<bool, 2> wanted = {false, false};
+  for (int i : occupants)
+    if (const int end = wanted_end(map_, fleet, i); end >= 0) wanted[end] = true;
+  return (wanted[0] && wanted[1]) || (wanted[0] && near[0]) || (wanted[1] && near[1]);
+}
+
 void CorridorFlow::apply(const FleetSnapshot& fleet, TrafficDecisions& decisions) {
   const bool new_period = fleet.period() != counted_period_;
   counted_period_ = fleet.period();
@@ -90,6 +102,20 @@ void CorridorFlow::apply(const FleetSnapshot& fleet, TrafficDecisions& decisions
     const std::vector<int>& occupants = demand.occupants[c];
     std::vector<std::vector<CorridorRequest>> at_end(2);
     for (const CorridorRequest& r : demand.requests[c]) at_end[r.end].push_back(r);
+    if (contested_memory_ > 0) {
+      // Contested in two periods at most kRecontest apart: the flow starts; it lasts
+      // contested_memory_ periods past the last contest.
+      if (last_contest_[c] != fleet.period() && contested(fleet, occupants, at_end)) {
+        const bool again = last_contest_[c] >= 0 && fleet.period() - last_contest_[c] <= kRecontest;
+        if (again || fleet.period() <= contested_until_[c]) contested_until_[c] = fleet.period() + contested_memory_;
+        last_contest_[c] = fleet.period();
+      }
+      if (fleet.period() > contested_until_[c]) {
+        flow_to_[c] = -1;
+        if (new_period) held_[c] = {0, 0};
+        continue;
+      }
+    }
     choose_flow(fleet, decisions, c, occupants, demand.requests[c], at_end);
     const std::vector<bool> entry_closed = close_against_flow(fleet, decisions, c, !occupants.empty());
     for (int e = 0; e < 2; ++e) {

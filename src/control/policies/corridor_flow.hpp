@@ -12,6 +12,16 @@
 //   - The drain: when AGVs have waited `drain_after` periods at the closed end, the open end
 //     closes too, so the corridor empties and the flow can turn.
 //   - Nobody outside may end a route on the junction the flow comes out onto.
+//   - With `contested_memory` > 0 (the default's 20), a corridor gets a flow only where the traffic
+//     asks for one: once it has been contested in two periods at most 3 apart, until
+//     `contested_memory` periods have passed since it last was. Contested: AGVs inside want both
+//     ends, or an AGV on the junction in front of an end heads in there while those inside want
+//     to leave by it, or AGVs stand in front of both ends of the empty corridor, heading in.
+//     Elsewhere the problem's conflict rows and the yield rule settle who goes first. (Measured
+//     in docs/deadlocks.md, "A corridor flow where the traffic asks for one": on two-way grids
+//     and aisles a flow everywhere loses a quarter of the tasks; no flow at all loses a quarter to two
+//     thirds of the goals on RHCR's kiva.map at 200 AGVs, to head-on meetings in its one-cell
+//     connectors.)
 #include <array>
 #include <vector>
 
@@ -22,10 +32,12 @@ namespace agvroute {
 
 class CorridorFlow final : public TrafficPolicy {
  public:
-  CorridorFlow(const CorridorMap& map, int horizon, long closed_arc_cost, int drain_after = 2)
+  CorridorFlow(const CorridorMap& map, int horizon, long closed_arc_cost, int drain_after = 2,
+               int contested_memory = 0)
       : map_(map), horizon_(horizon), closed_arc_cost_(closed_arc_cost), drain_after_(drain_after),
-        flow_to_(map.corridors().size(), -1), held_(map.corridors().size(), {0, 0}),
-        at_start_(map.corridors().size(), {0, 0}) {}
+        contested_memory_(contested_memory), flow_to_(map.corridors().size(), -1),
+        held_(map.corridors().size(), {0, 0}), at_start_(map.corridors().size(), {0, 0}),
+        contested_until_(map.corridors().size(), -1), last_contest_(map.corridors().size(), -1) {}
   void apply(const FleetSnapshot& fleet, TrafficDecisions& decisions) override;
   // The end (0 or 1) corridor c's traffic flows to, or -1 while it is free.
   int flow_to(int c) const { return flow_to_[c]; }
@@ -35,6 +47,10 @@ class CorridorFlow final : public TrafficPolicy {
   void choose_flow(const FleetSnapshot& fleet, const TrafficDecisions& decisions, int c,
                    const std::vector<int>& occupants, const std::vector<CorridorRequest>& requests,
                    const std::vector<std::vector<CorridorRequest>>& at_end);
+  // Whether a corridor with these AGVs inside and these requests at its ends is contested now
+  // (see the class comment).
+  bool contested(const FleetSnapshot& fleet, const std::vector<int>& occupants,
+                 const std::vector<std::vector<CorridorRequest>>& at_end) const;
   // Closes what runs against the flow; returns which entries are closed.
   std::vector<bool> close_against_flow(const FleetSnapshot& fleet, TrafficDecisions& decisions, int c,
                                        bool occupied);
@@ -42,12 +58,16 @@ class CorridorFlow final : public TrafficPolicy {
   const CorridorMap& map_;
   int horizon_;
   long closed_arc_cost_;
+  static constexpr int kRecontest = 3;  // periods between two contests that start a flow
   int drain_after_;
+  int contested_memory_;
   std::vector<int> flow_to_;                      // [corridor]
   std::vector<std::array<int, 2>> held_;          // [corridor][end]: periods a requester has waited there
   // held_ counts periods, not plans: with rolling re-planning (several plans a period) every plan
   // of a period decides by the count its first plan saw, and only the first plan counts on.
   std::vector<std::array<int, 2>> at_start_;
+  std::vector<int> contested_until_;  // [corridor]: the last period of its flow, -1 before any
+  std::vector<int> last_contest_;     // [corridor]: the last period it was contested, or -1
   int counted_period_ = -1;
 };
 

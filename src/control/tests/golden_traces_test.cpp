@@ -8,7 +8,9 @@
 // past a pick-up, and again past a drop-off with the next task reserved (greedy, exact and
 // sa-onehot on all three plants, both times), and where PIBT's plan joined the candidates
 // by default (greedy, exact and sa-onehot on all three plants), and where sa-onehot began to
-// plan by conflict components after the presolve of dominated routes (sa-onehot, all three); a
+// plan by conflict components after the presolve of dominated routes (sa-onehot, all three), and
+// where the corridor flow became one only where the traffic contests a corridor (greedy, exact
+// and sa-onehot on the two-way warehouse; the others have no two-way through corridor); a
 // change of any AGV's position, task or event in any step changes them. When a change of
 // behaviour is intended, rerun with AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and
 // say why in the commit.
@@ -75,9 +77,9 @@ INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
                              Golden{"default", "exact", 0x5b0b45db17a0bfbdull}  /* 321 tasks */,
                              Golden{"default", "sa-onehot", 0x666df4a2c1469fa9ull}  /* 322 tasks */,
                              Golden{"default", "pibt", 0x450141ea150cd9d4ull}  /* 311 tasks */,
-                             Golden{"warehouse-two-way", "greedy", 0x693fa07dcc6ae9d4ull}  /* 191 tasks */,
-                             Golden{"warehouse-two-way", "exact", 0x80a4e829043b9a6cull}  /* 203 tasks */,
-                             Golden{"warehouse-two-way", "sa-onehot", 0x32dfc43f434e1345ull}  /* 210 tasks */,
+                             Golden{"warehouse-two-way", "greedy", 0x6889723d0a8f7a13ull}  /* 199 tasks */,
+                             Golden{"warehouse-two-way", "exact", 0x994339b286fb7ae5ull}  /* 215 tasks */,
+                             Golden{"warehouse-two-way", "sa-onehot", 0x829d57aa302e3674ull}  /* 210 tasks */,
                              Golden{"warehouse-two-way", "pibt", 0x051e6c7f5c5cc8b7ull}  /* 19 tasks */,
                              Golden{"mixed", "greedy", 0xb3f7c7ede8fab95full}  /* 191 tasks */,
                              Golden{"mixed", "exact", 0x93698b96fa8bfff1ull}  /* 197 tasks */,

@@ -134,6 +134,7 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   config.agvs = 4;
   config.iterations = 3;
   config.traffic.corridor_flow = false;
+  config.traffic.corridor_flow_memory = 9;
   config.traffic.pibt_candidates = false;
   config.traffic.rescue_after = 7;
   config.candidates.onward_past_dropoff = false;
@@ -142,6 +143,8 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   const auto summary = nlohmann::json::parse(summary_json(simulate(plant, *controller, config)).dump());
   const auto& settings = summary.at("settings");
   EXPECT_EQ(settings.at("corridor_flow"), false);
+  EXPECT_EQ(settings.at("corridor_flow_contested"), true);
+  EXPECT_EQ(settings.at("corridor_flow_memory"), 9);
   EXPECT_EQ(settings.at("pibt_candidates"), false);
   EXPECT_EQ(settings.at("traffic_blocks"), true);
   EXPECT_EQ(settings.at("rescue_after"), 7);
