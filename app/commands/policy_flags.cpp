@@ -37,7 +37,8 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
                  "at or in it in two periods at most 3 apart); false: every corridor in use has one")
       ->capture_default_str();
   cmd.add_option("--corridor-flow-memory", config.traffic.corridor_flow_memory,
-                 "deadlock-aware: periods a contested corridor keeps its flow after its last contest")
+                 "deadlock-aware: periods a contested corridor keeps its flow after its last contest, at least "
+                 "(and while AGVs are in it or heading in)")
       ->capture_default_str()->check(whole_number(1, 1'000'000));
   cmd.add_option("--priced-closures", config.candidates.priced_closures,
                  "deadlock-aware: route searches weigh a closed arc by its d* surcharge instead of as forbidden "

@@ -21,10 +21,11 @@ struct TrafficPolicyOptions {
   // 200 AGVs 40 % fewer goals (docs/deadlocks.md, "The corridor flow, PIBT's plan and rolling
   // re-planning"), so it stays on, where the traffic contests a corridor.
   bool corridor_flow = true;
-  // With it: a corridor has a flow only once contested, for corridor_flow_memory periods after its
-  // last contest (control/policies/corridor_flow.hpp); false: every corridor in use has one.
+  // With it: a corridor has a flow only once contested, while in use and at least
+  // corridor_flow_memory periods after its last contest (control/policies/corridor_flow.hpp);
+  // false: every corridor in use has one.
   bool corridor_flow_contested = true;
-  int corridor_flow_memory = 20;
+  int corridor_flow_memory = 3;
   bool dead_end_stack = true;  // a dead end takes AGVs last in, first out (false: one at a time)
   bool sidings = true;         // the yield rule: who gives way in a head-on meeting, and sidings
   int closed_arc_cost = 0;     // d* surcharge of an arc closed for now; 0 = automatic: 2 * horizon

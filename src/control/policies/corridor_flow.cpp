@@ -103,13 +103,17 @@ void CorridorFlow::apply(const FleetSnapshot& fleet, TrafficDecisions& decisions
     std::vector<std::vector<CorridorRequest>> at_end(2);
     for (const CorridorRequest& r : demand.requests[c]) at_end[r.end].push_back(r);
     if (contested_memory_ > 0) {
-      // Contested in two periods at most kRecontest apart: the flow starts; it lasts
+      // Contested in two periods at most kRecontest apart: the flow starts; it lasts at least
       // contested_memory_ periods past the last contest.
       if (last_contest_[c] != fleet.period() && contested(fleet, occupants, at_end)) {
         const bool again = last_contest_[c] >= 0 && fleet.period() - last_contest_[c] <= kRecontest;
         if (again || fleet.period() <= contested_until_[c]) contested_until_[c] = fleet.period() + contested_memory_;
         last_contest_[c] = fleet.period();
       }
+      // A flow under way lasts while the corridor is in use.
+      if (fleet.period() > contested_until_[c] && flow_to_[c] >= 0 &&
+          (!occupants.empty() || !demand.requests[c].empty()))
+        contested_until_[c] = fleet.period();
       if (fleet.period() > contested_until_[c]) {
         flow_to_[c] = -1;
         if (new_period) held_[c] = {0, 0};

@@ -12,11 +12,12 @@
 //   - The drain: when AGVs have waited `drain_after` periods at the closed end, the open end
 //     closes too, so the corridor empties and the flow can turn.
 //   - Nobody outside may end a route on the junction the flow comes out onto.
-//   - With `contested_memory` > 0 (the default's 20), a corridor gets a flow only where the traffic
-//     asks for one: once it has been contested in two periods at most 3 apart, until
-//     `contested_memory` periods have passed since it last was. Contested: AGVs inside want both
-//     ends, or an AGV on the junction in front of an end heads in there while those inside want
-//     to leave by it, or AGVs stand in front of both ends of the empty corridor, heading in.
+//   - With `contested_memory` > 0 (the default's 3), a corridor gets a flow only where the traffic
+//     asks for one: once it has been contested in two periods at most 3 apart; the flow then
+//     lasts while AGVs are in the corridor or heading in, and at least `contested_memory`
+//     periods after the last contest. Contested: AGVs inside want both ends, or an AGV on the
+//     junction in front of an end heads in there while those inside want to leave by it, or
+//     AGVs stand in front of both ends of the empty corridor, heading in.
 //     Elsewhere the problem's conflict rows and the yield rule settle who goes first. (Measured
 //     in docs/deadlocks.md, "A corridor flow where the traffic asks for one": on two-way grids
 //     and aisles a flow everywhere loses a quarter of the tasks; no flow at all loses a quarter to two
@@ -66,7 +67,7 @@ class CorridorFlow final : public TrafficPolicy {
   // held_ counts periods, not plans: with rolling re-planning (several plans a period) every plan
   // of a period decides by the count its first plan saw, and only the first plan counts on.
   std::vector<std::array<int, 2>> at_start_;
-  std::vector<int> contested_until_;  // [corridor]: the last period of its flow, -1 before any
+  std::vector<int> contested_until_;  // [corridor]: the last period its flow lasts for sure, -1 before any
   std::vector<int> last_contest_;     // [corridor]: the last period it was contested, or -1
   int counted_period_ = -1;
 };

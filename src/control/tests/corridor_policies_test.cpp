@@ -165,17 +165,19 @@ TEST(CorridorFlow, WaitingAtTheClosedEndDrainsTheCorridor) {
 }
 
 // The flow where the traffic asks for one: a corridor gets its flow once it has been contested in
-// two periods at most 3 apart, and keeps it for its memory after the last contest. AGV 0 in the
-// through aisle x = 6 heads up to 61; AGV 1 on the top junction 63 wants down through it (to 58),
-// so the two face each other at the aisle's top end. (A flow everywhere, contested_memory 0,
-// closes the top entry at once; the contested rule switched off fails this test.)
-TEST(CorridorFlow, AContestedCorridorGetsAFlowAndKeepsItForItsMemory) {
+// two periods at most 3 apart, and keeps it while it is in use and for at least its memory after
+// the last contest. AGV 0 in the through aisle x = 6 heads up to 61; AGV 1 on the top junction 63
+// wants down through it (to 58), so the two face each other at the aisle's top end. (A flow
+// everywhere, contested_memory 0, closes the top entry at once; the contested rule switched off
+// fails this test.)
+TEST(CorridorFlow, AContestedCorridorGetsAFlowWhileInUse) {
   const Plant plant = repo_plant("warehouse-two-way.json");
   const DistanceTable distances(plant);
   const CorridorMap map(plant);
   const int top_entry = plant.arc_between(plant.index_of(63), plant.index_of(62));
   const std::vector<AgvAt> facing = {{59, 61}, {63, 58}};
   const std::vector<AgvAt> apart = {{59, 61}, {3, 1}};  // AGV 1 elsewhere, heading elsewhere
+  const std::vector<AgvAt> empty = {{2, 1}, {3, 1}};    // nobody in the aisle or heading in
   auto top_closed = [&](CorridorFlow& flow, const std::vector<AgvAt>& agvs, int period) {
     TrafficDecisions d = decisions_with_ranks({0.5, 0.5});
     flow.apply(fleet_of(plant, distances, agvs, period), d);
@@ -186,17 +188,26 @@ TEST(CorridorFlow, AContestedCorridorGetsAFlowAndKeepsItForItsMemory) {
     CorridorFlow everywhere(map, kHorizon, kClosedCost, 2, /*contested_memory=*/0);
     EXPECT_TRUE(top_closed(everywhere, apart, 0));  // somebody is inside: the flow is on
   }
-  constexpr int kMemory = 5;
+  constexpr int kMemory = 3;
   CorridorFlow flow(map, kHorizon, kClosedCost, 2, kMemory);
   EXPECT_FALSE(top_closed(flow, apart, 0));   // uncontested: no flow
   EXPECT_FALSE(top_closed(flow, facing, 1));  // the first contest alone starts none
   EXPECT_TRUE(top_closed(flow, facing, 3));   // the second, 2 periods later, does
-  for (int period = 4; period <= 3 + kMemory; ++period) EXPECT_TRUE(top_closed(flow, apart, period)) << period;
-  EXPECT_FALSE(top_closed(flow, apart, 4 + kMemory));
+  for (int period = 4; period <= 20; ++period) EXPECT_TRUE(top_closed(flow, apart, period)) << period;  // in use
+  EXPECT_FALSE(top_closed(flow, empty, 21));  // unused, and past its memory: over
+  EXPECT_FALSE(top_closed(flow, apart, 22));  // so AGV 0 alone in there has none
+  // Within its memory an unused corridor keeps it.
+  EXPECT_FALSE(top_closed(flow, facing, 30));
+  EXPECT_TRUE(top_closed(flow, facing, 31));
+  EXPECT_FALSE(top_closed(flow, empty, 32));  // nobody heading in: nothing to close
+  EXPECT_TRUE(top_closed(flow, apart, 31 + kMemory));
+  EXPECT_FALSE(top_closed(flow, empty, 35 + kMemory));
+  EXPECT_FALSE(top_closed(flow, apart, 36 + kMemory));
   // Two contests too far apart start nothing.
-  EXPECT_FALSE(top_closed(flow, facing, 20));
-  EXPECT_FALSE(top_closed(flow, facing, 24));
-  EXPECT_TRUE(top_closed(flow, facing, 25));
+  EXPECT_FALSE(top_closed(flow, facing, 50));
+  EXPECT_FALSE(top_closed(flow, empty, 52));
+  EXPECT_FALSE(top_closed(flow, facing, 54));
+  EXPECT_TRUE(top_closed(flow, facing, 55));
 }
 
 // Priced closures (routing/priced_closures.hpp) on RHCR's kiva.map (cells (x, y)): the
