@@ -119,7 +119,9 @@ TEST(TaskAssignment, RunsReplayCleanAndDoEveryTaskOnce) {
       EXPECT_EQ(static_cast<int>(handed_out.size()), 60) << label;  // none left behind in the window
       for (const auto& [task, times] : completed) EXPECT_EQ(times, 1) << label << " task " << task;
       // PIBT leaves a task or two unfinished at the end here (with first come too: 59 of 60).
-      if (std::string(name) != "pibt") EXPECT_EQ(static_cast<int>(completed.size()), 60) << label;
+      if (std::string(name) != "pibt") {
+        EXPECT_EQ(static_cast<int>(completed.size()), 60) << label;
+      }
     }
 }
 
