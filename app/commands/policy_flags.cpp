@@ -13,6 +13,16 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
                     "deadlock-aware (default: traffic blocks on single-lane corridors, evasion routes, sidings; "
                     "the paper's problem on one-way plants; docs/deadlocks.md) or paper (the paper's plain d* problem)",
                     "deadlock-aware");
+  add_choice_option(cmd, "--route-search", config.candidates.route_search,
+                    {{"full", RouteSearch::full}, {"windowed", RouteSearch::windowed}},
+                    "full (a shortest path to the goal per candidate route) or windowed (only the period's arcs are "
+                    "searched, the rest priced by the distance to the goal: a cost that does not grow with the plant; "
+                    "routing/windowed_routes.hpp)",
+                    "full");
+  cmd.add_option("--window-radius", config.candidates.window_radius,
+                 "--route-search windowed: closed arcs are priced in within this many arcs of the AGV (at least the "
+                 "horizon)")
+      ->capture_default_str()->check(whole_number(1, 1'000'000));
   cmd.add_option("--onward-past-pickup", config.candidates.onward_past_pickup,
                  "deadlock-aware: a route that reaches its pick-up within the period goes on towards the drop-off")
       ->capture_default_str();

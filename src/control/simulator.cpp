@@ -191,6 +191,8 @@ nlohmann::json summary_json(const SimulationResult& r) {
       {"objective", c.objective == Objective::paper ? "paper" : "deadlock-aware"},
       {"onward_past_pickup", c.onward_past_pickup},
       {"onward_past_dropoff", c.onward_past_dropoff},
+      {"route_search", c.route_search == RouteSearch::windowed ? "windowed" : "full"},
+      {"window_radius", window_radius(c)},
       {"evasion_routes", c.evasion_routes},
       {"priced_closures", c.priced_closures},
       {"aging", c.aging},

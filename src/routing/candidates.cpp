@@ -7,7 +7,9 @@
 #include <thread>
 
 #include "routing/guided_search.hpp"
+#include "routing/local_distances.hpp"
 #include "routing/priced_closures.hpp"
+#include "routing/windowed_routes.hpp"
 
 namespace agvroute {
 
@@ -88,28 +90,44 @@ std::vector<std::vector<int>> evasion_paths(const Plant& plant, const DistanceTa
 
 std::vector<int> siding_path(const Plant& plant, int from, int avoid, const std::vector<int>& keep_clear,
                              int max_length) {
-  std::vector<bool> on_path(plant.num_nodes(), false);
-  for (int v : keep_clear) on_path[v] = true;
-  std::vector<int> via(plant.num_nodes(), -2), depth(plant.num_nodes(), 0);
-  std::queue<int> queue;
-  via[from] = -1;
-  queue.push(from);
-  while (!queue.empty()) {
-    const int v = queue.front();
-    queue.pop();
-    if (!on_path[v] && v != from) {
+  // Per-thread marks, valid where their stamp is this search's: a search costs what it visits,
+  // not the plant's size (it runs for every AGV near a path to keep clear, every period).
+  struct Marks {
+    std::vector<unsigned> on_path, seen;
+    std::vector<int> via, depth, queue;
+    unsigned now = 0;
+  };
+  thread_local Marks m;
+  const int n = plant.num_nodes();
+  if (static_cast<int>(m.seen.size()) != n || m.now == std::numeric_limits<unsigned>::max()) {
+    m.on_path.assign(n, 0);
+    m.seen.assign(n, 0);
+    m.via.assign(n, -1);
+    m.depth.assign(n, 0);
+    m.now = 0;
+  }
+  ++m.now;
+  for (int v : keep_clear) m.on_path[v] = m.now;
+  m.queue.assign(1, from);
+  m.seen[from] = m.now;
+  m.via[from] = -1;
+  m.depth[from] = 0;
+  for (std::size_t head = 0; head < m.queue.size(); ++head) {
+    const int v = m.queue[head];
+    if (m.on_path[v] != m.now && v != from) {
       std::vector<int> path;
-      for (int u = v; u >= 0; u = via[u]) path.push_back(u);
+      for (int u = v; u >= 0; u = m.via[u]) path.push_back(u);
       std::reverse(path.begin(), path.end());
       return path;
     }
-    if (depth[v] == max_length) continue;
+    if (m.depth[v] == max_length) continue;
     for (int a : plant.out_arcs(v)) {
       const int w = plant.arc(a).to;
-      if (w == avoid || via[w] != -2) continue;
-      via[w] = v;
-      depth[w] = depth[v] + 1;
-      queue.push(w);
+      if (w == avoid || m.seen[w] == m.now) continue;
+      m.seen[w] = m.now;
+      m.via[w] = v;
+      m.depth[w] = m.depth[v] + 1;
+      m.queue.push_back(w);
     }
   }
   return {};
@@ -192,8 +210,10 @@ int onward_goal(const AgvPlanState& agv, const CandidateOptions& options) {
 // holds a few dozen short prefixes at most: a linear scan finds repeats.
 class PrefixSet {
  public:
-  PrefixSet(const Plant& plant, const AgvPlanState& agv, const ArcSurcharges& closed, bool restricted, bool aware)
-      : plant_(plant), agv_(agv), closed_(closed), restricted_(restricted), aware_(aware), prefixes_{{agv.node}} {}
+  PrefixSet(const Plant& plant, const AgvPlanState& agv, const ArcSurcharges& closed, const std::vector<int>& no_stop,
+            bool restricted, bool aware)
+      : plant_(plant), closed_(closed), no_stop_(no_stop), restricted_(restricted), aware_(aware),
+        prefixes_{{agv.node}} {}
   void add(std::vector<int> path) {
     for (std::size_t s = 0; restricted_ && s + 1 < path.size(); ++s)
       if (path[s] != path[s + 1] && closed_.extra(plant_.arc_between(path[s], path[s + 1])) > 0) {
@@ -202,7 +222,7 @@ class PrefixSet {
       }
     for (std::size_t len = 2; len <= path.size(); ++len) {
       if (path[len - 1] == path[len - 2]) continue;  // ends waiting: the shorter prefix holds its end
-      if (aware_ && contains(agv_.restrictions.no_stop, path[len - 1])) continue;
+      if (aware_ && contains(no_stop_, path[len - 1])) continue;
       const bool seen = std::any_of(prefixes_.begin(), prefixes_.end(), [&](const std::vector<int>& p) {
         return p.size() == len && std::equal(p.begin(), p.end(), path.begin());
       });
@@ -213,8 +233,8 @@ class PrefixSet {
 
  private:
   const Plant& plant_;
-  const AgvPlanState& agv_;
   const ArcSurcharges& closed_;  // closed arcs carry a (huge) extra weight
+  const std::vector<int>& no_stop_;
   bool restricted_, aware_;
   std::vector<std::vector<int>> prefixes_;
 };
@@ -226,26 +246,39 @@ class PrefixSet {
 // arcs is a walk down the table.
 // With closed arcs, `row` is the goal's distance row under them (closed arcs at the route
 // search's weight), the searches' exact heuristic: route 1 is then a walk down it.
+// RouteSearch::windowed: each route is a windowed path (routing/windowed_routes.hpp) whose end
+// is priced by `to_goal` (and past the goal by `to_onward`), under the same penalties.
 void add_goal_routes(const Plant& plant, const DistanceTable& distances, const AgvPlanState& agv,
-                     const CandidateOptions& options, const std::vector<RouteRestrictions::ClosedArc>& closed_arcs,
-                     bool aware, WeightedRow* row, ArcSurcharges& extra, PrefixSet& routes) {
+                     const CandidateOptions& options, const ArcSurcharges& route_closed, bool aware, WeightedRow* row,
+                     LocalDistances* to_goal, LocalDistances* to_onward, ArcSurcharges& extra, PrefixSet& routes) {
   if (agv.goal < 0 || agv.goal == agv.node) return;
   const int penalty = options.overlap_penalty > 0 ? options.overlap_penalty : 2 * options.horizon;
   extra.clear();
   // Priced closures: the searches weigh a closed arc as d* does (routing/priced_closures.hpp).
-  for (const auto& c : closed_arcs) extra.raise_to(c.arc, closed_arc_search_weight(c, options));
+  for (int a : route_closed.arcs()) extra.raise_to(a, route_closed.extra(a));
+  const bool windowed = options.route_search == RouteSearch::windowed;
+  const int onward_to = aware ? onward_goal(agv, options) : -1;
+  std::function<long(int)> beyond_goal, beyond_onward;
+  if (windowed) {
+    beyond_goal = [&](int v) { return to_goal->at(v); };
+    beyond_onward = [&](int v) { return to_onward->at(v); };
+  }
   for (int k = 0; k < options.candidates; ++k) {
     std::vector<int> path =
-        row ? guided_shortest_path(plant, *row, agv.node, extra, options.horizon + 1).nodes
-            : guided_shortest_path(plant, distances, agv.node, agv.goal, extra, options.horizon + 1).nodes;
+        windowed ? windowed_path(plant, agv.node, agv.goal, options.horizon, extra, to_goal->row(), beyond_goal)
+        : row    ? guided_shortest_path(plant, *row, agv.node, extra, options.horizon + 1).nodes
+                 : guided_shortest_path(plant, distances, agv.node, agv.goal, extra, options.horizon + 1).nodes;
     if (path.size() < 2) break;
     // A pick-up reached before the period ends: the route goes on towards the drop-off, as the
     // AGV will, instead of standing out the period's last steps; likewise a drop-off towards the
     // reserved next pick-up (deadlock-aware objective).
-    if (const int onward_to = aware ? onward_goal(agv, options) : -1;
-        onward_to >= 0 && static_cast<int>(path.size()) <= options.horizon) {
+    if (onward_to >= 0 && static_cast<int>(path.size()) <= options.horizon && path.back() == agv.goal) {
+      const int left = options.horizon + 1 - static_cast<int>(path.size());
+      if (windowed && to_onward->goal() != onward_to)
+        to_onward->compute(*to_goal->ball(), onward_to, distances.row(onward_to), to_goal->weights());
       const std::vector<int> onward =
-          guided_shortest_path(plant, distances, agv.goal, onward_to, extra, options.horizon + 1).nodes;
+          windowed ? windowed_path(plant, agv.goal, onward_to, left, extra, to_onward->row(), beyond_onward)
+                   : guided_shortest_path(plant, distances, agv.goal, onward_to, extra, options.horizon + 1).nodes;
       if (onward.size() >= 2) path.insert(path.end(), onward.begin() + 1, onward.end());
       if (static_cast<int>(path.size()) > options.horizon + 1) path.resize(options.horizon + 1);
     }
@@ -267,14 +300,18 @@ void add_goal_routes(const Plant& plant, const DistanceTable& distances, const A
 // `row`: the goal's distance row under the surcharges (so d* is a look-up), or null.
 std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable& distances, const AgvPlanState& agv,
                                          const CandidateOptions& options, const ArcSurcharges& surcharge,
-                                         WeightedRow* row, bool restricted, bool aware,
-                                         std::vector<std::vector<int>>& prefixes) {
+                                         WeightedRow* row, LocalDistances* local, const std::vector<int>& no_stop,
+                                         bool restricted, bool aware, std::vector<std::vector<int>>& prefixes) {
   std::vector<long> constrained;  // d* at each prefix's end with the closed arcs priced in
   if (restricted && agv.goal >= 0) {
     std::vector<int> ends;
     for (const auto& prefix : prefixes) ends.push_back(prefix.back());
-    constrained = row ? guided_distances(plant, *row, ends, surcharge)
-                      : guided_distances(plant, distances, ends, agv.goal, surcharge);
+    if (local) {
+      for (int v : ends) constrained.push_back(local->at(v) >= DistanceTable::kUnreachable ? -1 : local->at(v));
+    } else {
+      constrained = row ? guided_distances(plant, *row, ends, surcharge)
+                        : guided_distances(plant, distances, ends, agv.goal, surcharge);
+    }
   }
   std::size_t next_end = 0;
   auto remaining = [&](const std::vector<int>& route) -> double {
@@ -301,7 +338,7 @@ std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable
     if (aware && r.give_way && ends_on_keep_clear) group.back().cost += options.in_the_way_cost;
   }
   // Standing on a no-stop node (a block's exit) plugs it: waiting there costs more than any way round.
-  if (aware && contains(r.no_stop, agv.node)) group[0].cost += std::max(weight, 1.0) * plant.num_nodes();
+  if (aware && contains(no_stop, agv.node)) group[0].cost += std::max(weight, 1.0) * plant.num_nodes();
   if (restricted) {  // same choice, smaller numbers (QUBO penalties grow with costs)
     double lowest = group[0].cost;
     for (const CandidateRoute& route : group) lowest = std::min(lowest, route.cost);
@@ -315,9 +352,15 @@ std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable
 struct GroupScratch {
   explicit GroupScratch(const Plant& plant)
       : closed(plant.num_arcs()), surcharge(plant.num_arcs()), route_closed(plant.num_arcs()),
-        extra(plant.num_arcs()), route_row(plant), surcharge_row(plant) {}
+        extra(plant.num_arcs()), route_row(plant), surcharge_row(plant), ball(plant), to_goal(plant),
+        to_onward(plant) {}
   ArcSurcharges closed, surcharge, route_closed, extra;
   WeightedRow route_row, surcharge_row;
+  // RouteSearch::windowed: the AGV's ball, the closures and no-stop nodes in it, its distances.
+  Ball ball;
+  std::vector<int> no_stop;
+  // Distances on to the goal and to the onward goal, closed arcs at their d* surcharge in the ball.
+  LocalDistances to_goal, to_onward;
 };
 
 // One AGV's priced candidate routes. The scratch's surcharges are empty on entry and on return.
@@ -333,12 +376,23 @@ std::vector<CandidateRoute> agv_group(const Plant& plant, const DistanceTable& d
   const std::vector<RouteRestrictions::ClosedArc> none;
   const auto& closed_arcs = restricted ? r.closed_arcs : none;
   ArcSurcharges &closed = scratch.closed, &surcharge = scratch.surcharge, &extra = scratch.extra;
+  // Windowed: only what lies in the AGV's ball counts (routing/local_distances.hpp), so only
+  // that is looked at: the traffic policies close the same hundreds of arcs for every AGV.
+  const bool windowed = options.route_search == RouteSearch::windowed;
+  if (windowed) scratch.ball.compute(agv.node, window_radius(options));
+  const std::vector<int>& no_stop = windowed ? scratch.no_stop : r.no_stop;
+  if (windowed) {
+    scratch.no_stop.clear();
+    for (int v : r.no_stop)
+      if (scratch.ball.contains(v)) scratch.no_stop.push_back(v);
+  }
   for (const auto& c : closed_arcs) {
+    if (windowed && !scratch.ball.contains(plant.arc(c.arc).from)) continue;
     closed.raise_to(c.arc, 1);
     surcharge.raise_to(c.arc, c.surcharge);
     scratch.route_closed.raise_to(c.arc, closed_arc_search_weight(c, options));
   }
-  const bool rows = options.closure_rows && restricted && agv.goal >= 0;
+  const bool rows = options.closure_rows && options.route_search == RouteSearch::full && restricted && agv.goal >= 0;
   if (rows) scratch.surcharge_row.compute(agv.goal, surcharge, agv.node);
   WeightedRow* surcharge_row = rows ? &scratch.surcharge_row : nullptr;
   WeightedRow* route_row = nullptr;
@@ -350,12 +404,23 @@ std::vector<CandidateRoute> agv_group(const Plant& plant, const DistanceTable& d
       route_row = &scratch.route_row;
     }
   }
-  PrefixSet routes(plant, agv, closed, restricted, aware);
+  LocalDistances* local = nullptr;
+  if (windowed && agv.goal >= 0) {
+    // Route ends are priced as d* prices them (closed arcs at their surcharge, as
+    // --priced-closures does in the full search): measured better for the same cost than
+    // pricing them with closed arcs forbidden, which needs a second search per AGV.
+    scratch.to_goal.compute(scratch.ball, agv.goal, distances.row(agv.goal), surcharge);
+    scratch.to_onward.compute(scratch.ball, -1, distances.row(agv.goal), surcharge);
+    if (restricted) local = &scratch.to_goal;
+  }
+  PrefixSet routes(plant, agv, closed, no_stop, restricted, aware);
   std::vector<CandidateRoute> group;
   if (aware && r.immobile) {  // broken down: it stays where it is
-    group = priced_group(plant, distances, agv, options, surcharge, surcharge_row, restricted, aware, routes.prefixes());
+    group = priced_group(plant, distances, agv, options, surcharge, surcharge_row, local, no_stop, restricted, aware,
+                         routes.prefixes());
   } else {
-    add_goal_routes(plant, distances, agv, options, closed_arcs, aware, route_row, extra, routes);
+    add_goal_routes(plant, distances, agv, options, scratch.route_closed, aware, route_row, &scratch.to_goal,
+                    &scratch.to_onward, extra, routes);
     // Evasion and siding routes only where roads are two-way: on one-way roads nobody meets
     // head-on, and there the extra routes only cost tasks (docs/deadlocks.md).
     const bool near_two_way = aware && to_two_way[agv.node] >= 0 && to_two_way[agv.node] <= options.horizon;
@@ -369,7 +434,8 @@ std::vector<CandidateRoute> agv_group(const Plant& plant, const DistanceTable& d
     const bool needs_a_way_out = agv.goal >= 0 ? agv.blocked || agv.stall_periods > 0 : agv.in_the_way;
     if (near_two_way && options.evasion_routes && needs_a_way_out)
       for (const auto& path : evasion_paths(plant, distances, agv, occupied, options.horizon)) routes.add(path);
-    group = priced_group(plant, distances, agv, options, surcharge, surcharge_row, restricted, aware, routes.prefixes());
+    group = priced_group(plant, distances, agv, options, surcharge, surcharge_row, local, no_stop, restricted, aware,
+                         routes.prefixes());
   }
   closed.clear();
   surcharge.clear();

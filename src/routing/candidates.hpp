@@ -34,6 +34,7 @@
 //   - an idle AGV heading for a parking place (control/parking.hpp) has that place as its goal
 //     and w_i = parking_weight.
 //     Weights are > 0, so costs stay >= 0 (routing/qubo.hpp).
+#include <algorithm>
 #include <vector>
 
 #include "plant/plant.hpp"
@@ -63,6 +64,15 @@ struct AgvPlanState {
 
 enum class Objective { paper, deadlock_aware };
 
+// How a goal route is searched: full (a shortest path to the goal, guided by the distance table;
+// an AGV with closed arcs gets its goal's rows under them) or windowed (only the period's H arcs
+// are searched and the rest is priced by the distance to the goal, routing/windowed_routes.hpp,
+// with closed arcs priced in only within window_radius arcs of the AGV,
+// routing/local_distances.hpp: a cost that does not grow with the plant). Both offer a shortest
+// route first; they break ties between equal routes differently, windowed ignores the penalty
+// method's weights outside the window and closures beyond the radius, so the plans differ.
+enum class RouteSearch { full, windowed };
+
 struct CandidateOptions {
   int horizon = 3;
   int candidates = 3;
@@ -90,6 +100,12 @@ struct CandidateOptions {
   // not know them. The problem is the same either way (tests); false only measures what the
   // rows save (`bench scale --closure-rows false`).
   bool closure_rows = true;
+  RouteSearch route_search = RouteSearch::full;
+  // RouteSearch::windowed: closed arcs are priced within this many arcs of the AGV
+  // (routing/local_distances.hpp); at least the horizon. Chosen by measurement (docs/bench/
+  // scale.md, "Windowed route searches"): 20 costs kiva.map 6-10 % of its goals against the
+  // full search at 100-200 AGVs, 12 costs 17-28 %, and 24 doubles the period on the 50k grid.
+  int window_radius = 20;
   // Threads building the AGVs' route groups; the problem does not depend on it.
   int threads = 1;
 };
@@ -97,6 +113,9 @@ struct CandidateOptions {
 // How far a siding is looked for: 4 periods' worth of arcs. The yield rule compares siding
 // distances with the same reach as the routes offered.
 inline int siding_search_arcs(int horizon) { return 4 * horizon; }
+
+// RouteSearch::windowed: how far from the AGV closed arcs are priced in.
+inline int window_radius(const CandidateOptions& options) { return std::max(options.horizon, options.window_radius); }
 
 RoutingProblem build_problem(const Plant& plant, const DistanceTable& distances,
                              const std::vector<AgvPlanState>& fleet, const CandidateOptions& options);

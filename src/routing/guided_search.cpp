@@ -1,6 +1,7 @@
 #include "routing/guided_search.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -107,8 +108,13 @@ struct Scratch {
   std::vector<Item> heap;
   std::vector<std::pair<int, int>> stack;  // (node, next out-arc to try)
   unsigned now = 0, memo = 0;  // stamps: this search; this session (same goal and weights)
+  std::uint64_t owner = 0;     // the session whose findings the memo holds (0: none)
+  // The session's dearer arcs: whether there are any, and the least row value at their tails.
+  bool any_dear = false;
+  long nearest_dear = 0;
 
-  void begin(int n, bool same_session) {
+  // Starts a search; returns whether the session's findings still hold.
+  bool begin(int n, bool same_session) {
     if (static_cast<int>(seen.size()) != n || now == std::numeric_limits<unsigned>::max() ||
         memo == std::numeric_limits<unsigned>::max()) {
       seen.assign(n, 0);
@@ -127,6 +133,7 @@ struct Scratch {
     ++now;
     if (!same_session) ++memo;
     heap.clear();
+    return same_session;
   }
 };
 
@@ -179,28 +186,40 @@ GuidedPath dag_path(const Row& row, int from, int goal, int max_nodes, Scratch& 
 
 namespace {
 
-// The search; `session`: same goal and weights as the previous call on this thread, whose
-// findings (clean nodes, exact distances) then still hold.
+std::uint64_t new_session() {
+  static std::atomic<std::uint64_t> last{0};
+  return last.fetch_add(1, std::memory_order_relaxed) + 1;
+}
+
+// `owner`: the session this search belongs to (same goal and weights on this thread); what the
+// session's earlier searches found (clean nodes, exact distances) still holds if none of
+// another session ran in between. 0: a search of its own.
 template <class Row>
 GuidedPath search(const Plant& plant, const Row& row, int from, int goal, const ArcSurcharges& extra, int max_nodes,
-                  bool session) {
+                  std::uint64_t owner) {
   GuidedPath result;
   if (row.unreachable(from)) return result;
-  // Dearer arcs: those whose weight exceeds what the row was computed with.
-  bool any_dear = false;
-  for (int a : extra.arcs()) any_dear = any_dear || extra.extra(a) > row.base(a);
-  if (!any_dear && max_nodes <= 0) return {row[from], {}};
   Scratch& s = scratch();
-  s.begin(plant.num_nodes(), session);
-  if (!any_dear) return dag_path(row, from, goal, max_nodes, s);
+  const bool session = s.begin(plant.num_nodes(), owner != 0 && s.owner == owner);
+  s.owner = owner;
+  if (!session) {
+    // Dearer arcs: those whose weight exceeds what the row was computed with. A node is clean
+    // when some shortest path from it (by the table) takes no dearer arc: then the table's
+    // distance is exact from there. Nodes closer to the goal than every dearer arc's tail are
+    // clean by the preferred path; the others are judged by a depth-first search of the table's
+    // shortest-path DAG, remembered for the rest of the session (next: the way on).
+    s.any_dear = false;
+    s.nearest_dear = std::numeric_limits<long>::max();
+    for (int a : extra.arcs())
+      if (extra.extra(a) > row.base(a)) {
+        s.any_dear = true;
+        s.nearest_dear = std::min(s.nearest_dear, row[plant.arc(a).from]);
+      }
+  }
+  if (!s.any_dear && max_nodes <= 0) return {row[from], {}};
+  if (!s.any_dear) return dag_path(row, from, goal, max_nodes, s);
   const int n = plant.num_nodes();  // heap items v >= n: reach the goal from v - n at its known distance
-  // A node is clean when some shortest path from it (by the table) takes no dearer arc: then
-  // the table's distance is exact from there. Nodes closer to the goal than every dearer arc's
-  // tail are clean by the preferred path; the others are judged by a depth-first search of the
-  // table's shortest-path DAG, remembered for the rest of this search (next: the way on).
-  long nearest_dear = std::numeric_limits<long>::max();
-  for (int a : extra.arcs())
-    if (extra.extra(a) > row.base(a)) nearest_dear = std::min(nearest_dear, row[plant.arc(a).from]);
+  const long nearest_dear = s.nearest_dear;
   auto plainly_clean = [&](int v) { return v == goal || row[v] < nearest_dear; };
   auto is_clean = [&](int v) {
     if (plainly_clean(v)) return true;
@@ -351,27 +370,29 @@ GuidedPath search(const Plant& plant, const Row& row, int from, int goal, const 
 
 GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distances, int from, int goal,
                                 const ArcSurcharges& extra, int max_nodes) {
-  return search(plant, PlainRow{plant, distances.row(goal)}, from, goal, extra, max_nodes, false);
+  return search(plant, PlainRow{plant, distances.row(goal)}, from, goal, extra, max_nodes, 0);
 }
 
 std::vector<long> guided_distances(const Plant& plant, const DistanceTable& distances, const std::vector<int>& from,
                                    int goal, const ArcSurcharges& extra) {
   std::vector<long> out;
-  for (std::size_t k = 0; k < from.size(); ++k)
-    out.push_back(search(plant, PlainRow{plant, distances.row(goal)}, from[k], goal, extra, 0, k > 0).length);
+  const std::uint64_t session = new_session();
+  const PlainRow row{plant, distances.row(goal)};
+  for (int v : from) out.push_back(search(plant, row, v, goal, extra, 0, session).length);
   return out;
 }
 
 GuidedPath guided_shortest_path(const Plant& plant, WeightedRow& row, int from, const ArcSurcharges& extra,
                                 int max_nodes) {
-  return search(plant, WeightedRowView{&row}, from, row.goal(), extra, max_nodes, false);
+  return search(plant, WeightedRowView{&row}, from, row.goal(), extra, max_nodes, 0);
 }
 
 std::vector<long> guided_distances(const Plant& plant, WeightedRow& row, const std::vector<int>& from,
                                    const ArcSurcharges& extra) {
   std::vector<long> out;
+  const std::uint64_t session = new_session();
   const WeightedRowView view{&row};
-  for (std::size_t k = 0; k < from.size(); ++k) out.push_back(search(plant, view, from[k], row.goal(), extra, 0, k > 0).length);
+  for (int v : from) out.push_back(search(plant, view, v, row.goal(), extra, 0, session).length);
   return out;
 }
 

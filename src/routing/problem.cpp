@@ -19,8 +19,10 @@ void RoutingProblem::finalize() {
   group_begin.assign(1, 0);
   agv_of.clear();
   cost.clear();
-  // Row key -> variables, kept ordered so every derived view is deterministic.
-  std::map<std::int64_t, std::vector<int>> rows;
+  // (row key, variable), sorted: each key's variables in order, keys in order, so every derived
+  // view is deterministic. Flat arrays sorted once instead of ordered maps (a fleet of 10,000
+  // AGVs has half a million claims).
+  std::vector<std::pair<std::int64_t, int>> keyed;
   for (int i = 0; i < num_agvs(); ++i) {
     for (CandidateRoute& route : routes[i]) {
       std::sort(route.claims.begin(), route.claims.end());
@@ -28,25 +30,45 @@ void RoutingProblem::finalize() {
       const int var = static_cast<int>(cost.size());
       agv_of.push_back(i);
       cost.push_back(route.cost);
-      for (std::int64_t key : route.claims) rows[key].push_back(var);
+      for (std::int64_t key : route.claims) keyed.push_back({key, var});
     }
     group_begin.push_back(static_cast<int>(cost.size()));
   }
+  std::sort(keyed.begin(), keyed.end());
   claim_rows.clear();
   conflicts.assign(cost.size(), {});
-  std::vector<std::map<int, int>> shared(cost.size());
-  for (auto& [key, vars] : rows) {
-    if (vars.size() < 2) continue;
-    for (std::size_t a = 0; a < vars.size(); ++a)
-      for (std::size_t b = a + 1; b < vars.size(); ++b)
-        if (agv_of[vars[a]] != agv_of[vars[b]]) {
-          ++shared[vars[a]][vars[b]];
-          ++shared[vars[b]][vars[a]];
-        }
-    claim_rows.push_back(std::move(vars));
+  for (std::size_t begin = 0, end; begin < keyed.size(); begin = end) {
+    for (end = begin + 1; end < keyed.size() && keyed[end].first == keyed[begin].first;) ++end;
+    if (end - begin < 2) continue;
+    std::vector<int>& vars = claim_rows.emplace_back();
+    for (std::size_t k = begin; k < end; ++k) vars.push_back(keyed[k].second);
   }
-  for (std::size_t v = 0; v < cost.size(); ++v)
-    for (auto [other, count] : shared[v]) conflicts[v].push_back({other, count});
+  // Each variable's partners in the rows it shares with other AGVs' variables, bucketed by
+  // variable (a count, then a fill), then sorted and counted per variable.
+  std::vector<int> begin_of(cost.size() + 1, 0);
+  auto for_each_pair = [&](auto&& visit) {
+    for (const std::vector<int>& vars : claim_rows)
+      for (std::size_t a = 0; a < vars.size(); ++a)
+        for (std::size_t b = a + 1; b < vars.size(); ++b)
+          if (agv_of[vars[a]] != agv_of[vars[b]]) {
+            visit(vars[a], vars[b]);
+            visit(vars[b], vars[a]);
+          }
+  };
+  for_each_pair([&](int v, int) { ++begin_of[v + 1]; });
+  for (std::size_t v = 0; v < cost.size(); ++v) begin_of[v + 1] += begin_of[v];
+  std::vector<int> partners(begin_of.back());
+  std::vector<int> filled(begin_of.begin(), begin_of.end() - 1);
+  for_each_pair([&](int v, int other) { partners[filled[v]++] = other; });
+  for (std::size_t v = 0; v < cost.size(); ++v) {
+    const auto first = partners.begin() + begin_of[v], last = partners.begin() + begin_of[v + 1];
+    std::sort(first, last);
+    for (auto run = first; run != last;) {
+      const auto end = std::find_if(run, last, [&](int other) { return other != *run; });
+      conflicts[v].push_back({*run, static_cast<int>(end - run)});
+      run = end;
+    }
+  }
 }
 
 nlohmann::json RoutingProblem::to_json() const {

@@ -2,6 +2,7 @@
 
 #include "control/checker.hpp"
 #include "control/simulator.hpp"
+#include "plant/generate.hpp"
 #include "plant/plant.hpp"
 #include "solvers/solver.hpp"
 
@@ -139,6 +140,8 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   config.traffic.rescue_after = 7;
   config.candidates.onward_past_dropoff = false;
   config.candidates.priced_closures = true;
+  config.candidates.route_search = RouteSearch::windowed;
+  config.candidates.window_radius = 5;
   config.dispatch = TaskDispatch::assignment;
   const auto summary = nlohmann::json::parse(summary_json(simulate(plant, *controller, config)).dump());
   const auto& settings = summary.at("settings");
@@ -151,6 +154,36 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   EXPECT_EQ(settings.at("onward_past_dropoff"), false);
   EXPECT_EQ(settings.at("onward_past_pickup"), true);
   EXPECT_EQ(settings.at("priced_closures"), true);
+  EXPECT_EQ(settings.at("route_search"), "windowed");
+  EXPECT_EQ(settings.at("window_radius"), 5);
   EXPECT_EQ(settings.at("dispatch"), "assignment");
   EXPECT_EQ(settings.at("objective"), "deadlock-aware");
+}
+
+// Windowed route searches (routing/windowed_routes.hpp) on a two-way grid, where the corridor
+// flows close arcs: no collisions, the trace replays, and the fleet keeps working.
+TEST(Simulator, WindowedRouteSearchRunsCollisionFreeOnATwoWayGrid) {
+  GenerateOptions o;
+  o.family = "grid";
+  o.seed = 3;
+  const Plant plant = Plant::from_json(generate_plant(o), "grid");
+  auto tasks = [&](RouteSearch search) {
+    auto controller = make_controller("greedy", {});
+    SimulationConfig config;
+    config.agvs = 10;
+    config.iterations = 150;
+    config.candidates.route_search = search;
+    SimulationResult result = simulate(plant, *controller, config);
+    EXPECT_EQ(result.collisions, 0);
+    EXPECT_LE(result.max_stall_periods, 10);
+    const ReplayReport replay =
+        replay_trace(Plant::from_json(plant.to_json(), "plant.json"), nlohmann::json::parse(trace_json(result).dump()));
+    EXPECT_TRUE(replay.errors.empty());
+    EXPECT_EQ(replay.collisions, 0);
+    EXPECT_EQ(replay.completed_tasks, result.completed_tasks);
+    return result.completed_tasks;
+  };
+  const int full = tasks(RouteSearch::full), windowed = tasks(RouteSearch::windowed);
+  EXPECT_GT(full, 0);
+  EXPECT_GE(windowed, 0.8 * full) << "full " << full << ", windowed " << windowed;
 }
