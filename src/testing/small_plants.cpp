@@ -22,6 +22,16 @@ Plant generated(const std::string& family, int width, int height, std::uint64_t 
   return Plant::from_json(generate_plant(o), family);
 }
 
+Plant random_roads(std::uint64_t seed, double one_way_share) {
+  GenerateOptions o;
+  o.family = "random";
+  o.seed = seed;
+  o.width = 6;
+  o.height = 5;
+  o.one_way_share = one_way_share;
+  return Plant::from_json(generate_plant(o), "random");
+}
+
 Plant kiva_map() { return generated("kiva", 3, 8); }
 
 }  // namespace agvroute::testkit

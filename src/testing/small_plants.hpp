@@ -14,6 +14,10 @@ Plant corridor_with_pocket();
 // `plant generate --family FAMILY --width W --height H --seed S` (plant/generate.hpp).
 Plant generated(const std::string& family, int width, int height, std::uint64_t seed = 1);
 
+// A random road network of 6 x 5 junctions (`plant generate --family random --width 6
+// --height 5`), a share of its roads one-way.
+Plant random_roads(std::uint64_t seed, double one_way_share);
+
 // RHCR's kiva.map, node for node: `plant generate --family kiva --width 3 --height 8`
 // (1,278 nodes, 480 stations; bench lifelong's default plant).
 Plant kiva_map();

@@ -8,21 +8,14 @@
 #include "plant/plant.hpp"
 #include "routing/candidates.hpp"
 #include "routing/guided_search.hpp"
+#include "testing/small_plants.hpp"
 #include "util/rng.hpp"
 
 using namespace agvroute;
 
 namespace {
 
-Plant random_plant(std::uint64_t seed, double one_way_share) {
-  GenerateOptions o;
-  o.family = "random";
-  o.seed = seed;
-  o.width = 6;
-  o.height = 5;
-  o.one_way_share = one_way_share;
-  return Plant::from_json(generate_plant(o), "random");
-}
+Plant random_plant(std::uint64_t seed, double one_way_share) { return testkit::random_roads(seed, one_way_share); }
 
 // The search the guided one replaced: Dijkstra from `from` over arcs of weight 1 + extra, ties
 // to the first found (neighbours in arc order), stopping once the goal is settled.

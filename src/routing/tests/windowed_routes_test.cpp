@@ -3,28 +3,32 @@
 #include <algorithm>
 #include <limits>
 
-#include "plant/generate.hpp"
 #include "plant/plant.hpp"
 #include "routing/candidates.hpp"
 #include "routing/local_distances.hpp"
 #include "routing/windowed_routes.hpp"
+#include "testing/small_plants.hpp"
 #include "util/rng.hpp"
 
 using namespace agvroute;
 
 namespace {
 
-Plant random_plant(std::uint64_t seed, double one_way_share) {
-  GenerateOptions o;
-  o.family = "random";
-  o.seed = seed;
-  o.width = 6;
-  o.height = 5;
-  o.one_way_share = one_way_share;
-  return Plant::from_json(generate_plant(o), "random");
-}
+Plant random_plant(std::uint64_t seed, double one_way_share) { return testkit::random_roads(seed, one_way_share); }
 
 constexpr long kNone = DistanceTable::kUnreachable;
+
+// `count` random arcs get 1 .. `most` extra weight each, into `extra`; returns them per arc.
+std::vector<long> random_weights(const Plant& plant, Rng& rng, int count, int most, ArcSurcharges& extra) {
+  std::vector<long> dense(plant.num_arcs(), 0);
+  for (int k = 0; k < count; ++k) {
+    const int a = static_cast<int>(rng.below(plant.num_arcs()));
+    const long w = 1 + static_cast<long>(rng.below(most));
+    extra.add(a, w);
+    dense[a] += w;
+  }
+  return dense;
+}
 
 // Every windowed path by enumeration: simple, at most `depth` arcs, ending early only at the
 // goal or where no unvisited node is next; the least cost of those with a way on.
@@ -69,13 +73,7 @@ TEST(WindowedPath, CheapestOfEveryWindowedPathOnRandomPlants) {
     const DistanceTable table(plant);
     Rng rng(seed);
     ArcSurcharges extra(plant.num_arcs());
-    std::vector<long> dense(plant.num_arcs(), 0);
-    for (int k = 0; k < 12; ++k) {
-      const int a = static_cast<int>(rng.below(plant.num_arcs()));
-      const long w = 1 + static_cast<long>(rng.below(6));
-      extra.add(a, w);
-      dense[a] += w;
-    }
+    const std::vector<long> dense = random_weights(plant, rng, 12, 6, extra);
     for (int trial = 0; trial < 30; ++trial) {
       const int from = static_cast<int>(rng.below(plant.num_nodes()));
       const int goal = plant.stations()[rng.below(plant.stations().size())];
@@ -131,13 +129,7 @@ TEST(LocalDistances, BetweenTheTableAndTheExactDistanceAndExactInAWholeBall) {
     const DistanceTable table(plant);
     Rng rng(seed);
     ArcSurcharges extra(plant.num_arcs());
-    std::vector<long> dense(plant.num_arcs(), 0);
-    for (int k = 0; k < 10; ++k) {
-      const int a = static_cast<int>(rng.below(plant.num_arcs()));
-      const long w = 1 + static_cast<long>(rng.below(8));
-      extra.add(a, w);
-      dense[a] += w;
-    }
+    const std::vector<long> dense = random_weights(plant, rng, 10, 8, extra);
     Ball ball(plant);
     LocalDistances local(plant);
     for (int trial = 0; trial < 20; ++trial) {
