@@ -1,7 +1,6 @@
 #include "routing/guided_search.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -108,7 +107,6 @@ struct Scratch {
   std::vector<Item> heap;
   std::vector<std::pair<int, int>> stack;  // (node, next out-arc to try)
   unsigned now = 0, memo = 0;  // stamps: this search; this session (same goal and weights)
-  std::uint64_t owner = 0;     // the session whose findings the memo holds (0: none)
   // The session's dearer arcs: whether there are any, and the least row value at their tails.
   bool any_dear = false;
   long nearest_dear = 0;
@@ -186,23 +184,15 @@ GuidedPath dag_path(const Row& row, int from, int goal, int max_nodes, Scratch& 
 
 namespace {
 
-std::uint64_t new_session() {
-  static std::atomic<std::uint64_t> last{0};
-  return last.fetch_add(1, std::memory_order_relaxed) + 1;
-}
-
-// `owner`: the session this search belongs to (same goal and weights on this thread); what the
-// session's earlier searches found (clean nodes, exact distances) still holds if none of
-// another session ran in between. 0: a search of its own.
+// The search; `session`: same goal and weights as the previous call on this thread, whose
+// findings (clean nodes, exact distances, the dearer arcs) then still hold.
 template <class Row>
 GuidedPath search(const Plant& plant, const Row& row, int from, int goal, const ArcSurcharges& extra, int max_nodes,
-                  std::uint64_t owner) {
+                  bool session) {
   GuidedPath result;
   if (row.unreachable(from)) return result;
   Scratch& s = scratch();
-  const bool session = s.begin(plant.num_nodes(), owner != 0 && s.owner == owner);
-  s.owner = owner;
-  if (!session) {
+  if (!s.begin(plant.num_nodes(), session)) {
     // Dearer arcs: those whose weight exceeds what the row was computed with. A node is clean
     // when some shortest path from it (by the table) takes no dearer arc: then the table's
     // distance is exact from there. Nodes closer to the goal than every dearer arc's tail are
@@ -370,29 +360,27 @@ GuidedPath search(const Plant& plant, const Row& row, int from, int goal, const 
 
 GuidedPath guided_shortest_path(const Plant& plant, const DistanceTable& distances, int from, int goal,
                                 const ArcSurcharges& extra, int max_nodes) {
-  return search(plant, PlainRow{plant, distances.row(goal)}, from, goal, extra, max_nodes, 0);
+  return search(plant, PlainRow{plant, distances.row(goal)}, from, goal, extra, max_nodes, false);
 }
 
 std::vector<long> guided_distances(const Plant& plant, const DistanceTable& distances, const std::vector<int>& from,
                                    int goal, const ArcSurcharges& extra) {
   std::vector<long> out;
-  const std::uint64_t session = new_session();
   const PlainRow row{plant, distances.row(goal)};
-  for (int v : from) out.push_back(search(plant, row, v, goal, extra, 0, session).length);
+  for (std::size_t k = 0; k < from.size(); ++k) out.push_back(search(plant, row, from[k], goal, extra, 0, k > 0).length);
   return out;
 }
 
 GuidedPath guided_shortest_path(const Plant& plant, WeightedRow& row, int from, const ArcSurcharges& extra,
                                 int max_nodes) {
-  return search(plant, WeightedRowView{&row}, from, row.goal(), extra, max_nodes, 0);
+  return search(plant, WeightedRowView{&row}, from, row.goal(), extra, max_nodes, false);
 }
 
 std::vector<long> guided_distances(const Plant& plant, WeightedRow& row, const std::vector<int>& from,
                                    const ArcSurcharges& extra) {
   std::vector<long> out;
-  const std::uint64_t session = new_session();
   const WeightedRowView view{&row};
-  for (int v : from) out.push_back(search(plant, view, v, row.goal(), extra, 0, session).length);
+  for (std::size_t k = 0; k < from.size(); ++k) out.push_back(search(plant, view, from[k], row.goal(), extra, 0, k > 0).length);
   return out;
 }
 
