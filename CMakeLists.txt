@@ -148,6 +148,9 @@ if(AGVROUTE_BUILD_TESTS)
   add_test(NAME experiment.mpi_ranks_identical
     COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_mpi_experiment.py $<TARGET_FILE:agvroute>)
   set_tests_properties(experiment.mpi_ranks_identical PROPERTIES TIMEOUT 300)
+  # The split of a robustness run's shortfall into routing and task mix, on a made-up runs file.
+  add_test(NAME tools.robustness_gaps
+    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/robustness_gaps.py --self-test)
   # Bad inputs (tests/bad_inputs/AREA/cases.tsv): each must be refused with exit 2, one line
   # naming the file or flag, nothing written (tools/check_bad_inputs.py).
   file(GLOB BAD_INPUT_AREAS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bad_inputs/*/cases.tsv)

@@ -23,6 +23,11 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
                  "--route-search windowed: closed arcs are priced in within this many arcs of the AGV (at least the "
                  "horizon)")
       ->capture_default_str()->check(whole_number(1, 1'000'000));
+  cmd.add_option("--max-waits", config.candidates.max_waits,
+                 "deadlock-aware: every candidate route also with up to this many waits before its last arc (wait "
+                 "for a junction to clear, then cross it; routing/wait_variants.hpp); 0: prefixes only. Default: "
+                 "the solver's, 1 for exact and sa-onehot, 0 for the others")
+      ->check(whole_number(0, 100));
   cmd.add_option("--onward-past-pickup", config.candidates.onward_past_pickup,
                  "deadlock-aware: a route that reaches its pick-up within the period goes on towards the drop-off")
       ->capture_default_str();

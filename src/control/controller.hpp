@@ -62,10 +62,20 @@ class Controller {
   virtual std::string objective() const = 0;
   // Whether it plans by the candidate problem's objective (--objective); PIBT does not.
   virtual bool pursues_objective() const { return true; }
+  // The waits put into every candidate route when CandidateOptions::max_waits is -1 (the
+  // solver's default, SolverInfo::max_waits); 0 for controllers without candidate routes.
+  virtual int default_max_waits() const { return 0; }
   // Called once before the first plan().
   virtual void start(const Plant& plant, const DistanceTable& distances, const ControllerSetup& setup) = 0;
   virtual PlannedMoves plan(const FleetSnapshot& fleet) = 0;
 };
+
+// The waits put into candidate routes in a run of `controller`: --max-waits if given, else the
+// controller's default; 0 under the paper's objective, whose routes are prefixes only.
+inline int effective_max_waits(const CandidateOptions& options, const Controller& controller) {
+  if (options.objective != Objective::deadlock_aware) return 0;
+  return options.max_waits >= 0 ? options.max_waits : controller.default_max_waits();
+}
 
 // A controller by name; InputError naming --solver for an unknown one.
 std::unique_ptr<Controller> make_controller(const std::string& name, const SolverOptions& options);

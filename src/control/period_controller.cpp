@@ -24,12 +24,19 @@ std::string PeriodController::objective() const {
   return setup_.candidates.objective == Objective::paper ? "paper" : "deadlock-aware";
 }
 
+int PeriodController::default_max_waits() const {
+  for (const SolverInfo& info : solver_registry())
+    if (info.name == solver_->name()) return info.max_waits;
+  return 0;  // a solver from outside the registry (tests): prefixes only
+}
+
 void PeriodController::start(const Plant& plant, const DistanceTable& distances, const ControllerSetup& setup) {
   plant_ = &plant;
   plan_period_ = -1;
   replan_ = 0;
   distances_ = &distances;
   setup_ = setup;
+  setup_.candidates.max_waits = effective_max_waits(setup.candidates, *this);
   const int n = setup.agvs, horizon = setup.candidates.horizon;
   goal_since_.assign(n, 0);
   last_goal_.assign(n, -2);

@@ -33,6 +33,7 @@ class PeriodController final : public Controller {
   explicit PeriodController(std::unique_ptr<Solver> solver);
   std::string name() const override { return solver_->name(); }
   std::string objective() const override;
+  int default_max_waits() const override;
   void start(const Plant& plant, const DistanceTable& distances, const ControllerSetup& setup) override;
   PlannedMoves plan(const FleetSnapshot& fleet) override;
 

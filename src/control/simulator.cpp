@@ -66,6 +66,7 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
   check_faults(given.faults, plant, given.agvs);
   // Random blocked windows become part of the run's configuration, so the summary lists them.
   SimulationConfig config = given;
+  config.candidates.max_waits = effective_max_waits(config.candidates, controller);
   for (const BlockedWindow& w : person_windows(given.faults, plant, given.iterations * given.candidates.horizon,
                                                derive_seed(given.seed, seed_stream::people), 1.0 / given.speed_mps))
     config.faults.blocked.push_back(w);
@@ -193,6 +194,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
       {"onward_past_dropoff", c.onward_past_dropoff},
       {"route_search", c.route_search == RouteSearch::windowed ? "windowed" : "full"},
       {"window_radius", window_radius(c)},
+      {"max_waits", c.max_waits},
       {"evasion_routes", c.evasion_routes},
       {"priced_closures", c.priced_closures},
       {"aging", c.aging},

@@ -56,6 +56,7 @@ struct RunRow {
   std::string plant, family, solver;
   int agvs = 0;
   SimulationResult result;
+  double detour = 0;  // steps taken over the shortest way, summed over the goals reached (lifelong_stats)
 };
 
 struct Tally {
@@ -133,12 +134,14 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
     ProgressBar bar("bench robustness", total);
     int done = 0;
     for (const RobustnessPlant& p : config.plants) {
+      const DistanceTable distances(p.plant);
       for (int agvs : p.fleets) {
         for (const std::string& name : to_run) {
           auto controller = make_controller(name, config.solver_options);
           SimulationConfig run = config.simulation;
           run.agvs = agvs;
           RunRow row{p.name, p.family, name, agvs, simulate(p.plant, *controller, run)};
+          row.detour = lifelong_stats(p.plant, distances, row.result, run.iterations * run.candidates.horizon).detour;
           row.result.positions.clear();
           row.result.events.clear();
           rows.push_back(std::move(row));
@@ -150,8 +153,12 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
 
   // PIBT's tasks and stall on each (plant, fleet).
   std::map<std::pair<std::string, int>, const SimulationResult*> pibt;
+  std::map<std::pair<std::string, int>, double> pibt_detour;
   for (const RunRow& row : rows)
-    if (row.solver == kBaseline) pibt[{row.plant, row.agvs}] = &row.result;
+    if (row.solver == kBaseline) {
+      pibt[{row.plant, row.agvs}] = &row.result;
+      pibt_detour[{row.plant, row.agvs}] = row.detour;
+    }
 
   const int bound = config.stall_bound;
   std::map<std::string, Tally> tally;
@@ -186,8 +193,8 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
   fmt::print(out, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::string& name : solvers) {
     const Tally& t = tally[name];
-    fmt::print(out, "| {} | {} | {} | {} | {} | {} ({}), {} | {:.2f} · {:.2f} | {} | {} | {} | {} |\n", name, t.runs, t.tasks,
-               t.stalled, t.worst_stall, t.unresolved, t.unresolved_runs, t.oldest_open,
+    fmt::print(out, "| {} | {} | {} | {} | {} | {} ({}), {} | {:.2f} · {:.2f} | {} | {} | {} | {} |\n", name, t.runs,
+               t.tasks, t.stalled, t.worst_stall, t.unresolved, t.unresolved_runs, t.oldest_open,
                t.ratios.empty() ? 0.0 : percentile(t.ratios, 0.1), t.ratios.empty() ? 0.0 : percentile(t.ratios, 0.5),
                share(t.at_least_pibt, t.vs_pibt), share(t.near_pibt_ok, t.pibt_ok), t.collisions, t.fallbacks);
   }
@@ -211,13 +218,15 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
 
   if (!config.runs_csv.empty()) {
     std::string csv = "plant,family,agvs,solver,completed_tasks,max_stall_periods,deadlocks_detected,"
-                      "deadlocks_resolved,oldest_open_deadlock,collisions,fallbacks,pibt_tasks,pibt_max_stall\n";
+                      "deadlocks_resolved,oldest_open_deadlock,collisions,fallbacks,pibt_tasks,pibt_max_stall,"
+                      "steps_per_shortest,pibt_steps_per_shortest\n";
     for (const RunRow& row : rows) {
       const SimulationResult& r = row.result;
       const SimulationResult& ref = *pibt.at({row.plant, row.agvs});
-      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", row.plant, row.family, row.agvs, row.solver,
-                         r.completed_tasks, r.max_stall_periods, r.deadlocks_detected, r.deadlocks_resolved, r.oldest_open_deadlock,
-                         r.collisions, r.fallbacks, ref.completed_tasks, ref.max_stall_periods);
+      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{:.4f},{:.4f}\n", row.plant, row.family, row.agvs,
+                         row.solver, r.completed_tasks, r.max_stall_periods, r.deadlocks_detected, r.deadlocks_resolved,
+                         r.oldest_open_deadlock, r.collisions, r.fallbacks, ref.completed_tasks, ref.max_stall_periods,
+                         row.detour, pibt_detour.at({row.plant, row.agvs}));
     }
     write_text_file_atomically(config.runs_csv, csv);
   }

@@ -9,6 +9,7 @@
 #include "routing/guided_search.hpp"
 #include "routing/local_distances.hpp"
 #include "routing/priced_closures.hpp"
+#include "routing/wait_variants.hpp"
 #include "routing/windowed_routes.hpp"
 
 namespace agvroute {
@@ -208,12 +209,15 @@ int onward_goal(const AgvPlanState& agv, const CandidateOptions& options) {
 // One AGV's candidate routes under construction: distinct prefixes of the paths offered,
 // stay put first, each cut before a closed arc and never ending on a no-stop node. A group
 // holds a few dozen short prefixes at most: a linear scan finds repeats.
+// With `max_waits` > 0 (deadlock-aware objective, routing/wait_variants.hpp) every prefix also
+// comes with its timings: the same arcs with up to that many waits put in before its last arc,
+// listed after all the plain prefixes; never waiting on a no-stop node.
 class PrefixSet {
  public:
   PrefixSet(const Plant& plant, const AgvPlanState& agv, const ArcSurcharges& closed, const std::vector<int>& no_stop,
-            bool restricted, bool aware)
+            bool restricted, bool aware, int horizon, int max_waits)
       : plant_(plant), closed_(closed), no_stop_(no_stop), restricted_(restricted), aware_(aware),
-        prefixes_{{agv.node}} {}
+        horizon_(horizon), max_waits_(max_waits), prefixes_{{agv.node}} {}
   void add(std::vector<int> path) {
     for (std::size_t s = 0; restricted_ && s + 1 < path.size(); ++s)
       if (path[s] != path[s + 1] && closed_.extra(plant_.arc_between(path[s], path[s + 1])) > 0) {
@@ -223,20 +227,36 @@ class PrefixSet {
     for (std::size_t len = 2; len <= path.size(); ++len) {
       if (path[len - 1] == path[len - 2]) continue;  // ends waiting: the shorter prefix holds its end
       if (aware_ && contains(no_stop_, path[len - 1])) continue;
-      const bool seen = std::any_of(prefixes_.begin(), prefixes_.end(), [&](const std::vector<int>& p) {
-        return p.size() == len && std::equal(p.begin(), p.end(), path.begin());
-      });
-      if (!seen) prefixes_.emplace_back(path.begin(), path.begin() + len);
+      add_unique(prefixes_, std::vector<int>(path.begin(), path.begin() + len));
+    }
+    if (max_waits_ > 0) {
+      std::vector<int> arcs_path{path.front()};  // the path's nodes without its waits
+      for (std::size_t s = 1; s < path.size(); ++s)
+        if (path[s] != path[s - 1]) arcs_path.push_back(path[s]);
+      for (std::vector<int>& timed : wait_variants(arcs_path, horizon_, max_waits_, [&](int v) {
+             return !(aware_ && contains(no_stop_, v));
+           }))
+        if (!(aware_ && contains(no_stop_, timed.back()))) add_unique(timed_, std::move(timed));
     }
   }
-  std::vector<std::vector<int>>& prefixes() { return prefixes_; }
+  // The plain prefixes, then the timed ones that are not among them.
+  std::vector<std::vector<int>>& prefixes() {
+    for (std::vector<int>& timed : timed_) add_unique(prefixes_, std::move(timed));
+    timed_.clear();
+    return prefixes_;
+  }
 
  private:
+  static void add_unique(std::vector<std::vector<int>>& list, std::vector<int> path) {
+    if (std::none_of(list.begin(), list.end(), [&](const std::vector<int>& p) { return p == path; }))
+      list.push_back(std::move(path));
+  }
   const Plant& plant_;
   const ArcSurcharges& closed_;  // closed arcs carry a (huge) extra weight
   const std::vector<int>& no_stop_;
   bool restricted_, aware_;
-  std::vector<std::vector<int>> prefixes_;
+  int horizon_, max_waits_;
+  std::vector<std::vector<int>> prefixes_, timed_;
 };
 
 // Route 1 is a shortest path to the goal; each further one a shortest path after the first H
@@ -329,9 +349,15 @@ std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable
   const RouteRestrictions& r = agv.restrictions;
   std::vector<CandidateRoute> group;
   for (auto& prefix : prefixes) {
-    const int length = static_cast<int>(prefix.size()) - 1;
+    int length = static_cast<int>(prefix.size()) - 1;
+    int waits = 0;  // a timed route's waits before its last arc (routing/wait_variants.hpp)
+    if (aware && options.max_waits > 0) {
+      for (std::size_t s = 1; s < prefix.size(); ++s) waits += prefix[s] == prefix[s - 1];
+      length -= waits;  // arcs moved
+    }
     const bool ends_on_keep_clear = contains(r.keep_clear, prefix.back());
-    const double cost = agv.goal < 0 ? (aware ? options.idle_move_cost : 0.0) * length : weight * remaining(prefix);
+    double cost = agv.goal < 0 ? (aware ? options.idle_move_cost : 0.0) * length : weight * remaining(prefix);
+    cost += options.wait_cost * waits;
     group.push_back(make_route(plant, std::move(prefix), options.horizon, cost));
     // Giving way: ending on the path to keep clear costs extra, so the AGV clears it even
     // where its d* cannot tell a siding from waiting (both wait for the same block).
@@ -413,7 +439,8 @@ std::vector<CandidateRoute> agv_group(const Plant& plant, const DistanceTable& d
     scratch.to_onward.compute(scratch.ball, -1, distances.row(agv.goal), surcharge);
     if (restricted) local = &scratch.to_goal;
   }
-  PrefixSet routes(plant, agv, closed, no_stop, restricted, aware);
+  PrefixSet routes(plant, agv, closed, no_stop, restricted, aware, options.horizon,
+                   aware ? options.max_waits : 0);
   std::vector<CandidateRoute> group;
   if (aware && r.immobile) {  // broken down: it stays where it is
     group = priced_group(plant, distances, agv, options, surcharge, surcharge_row, local, no_stop, restricted, aware,

@@ -100,6 +100,12 @@ struct CandidateOptions {
   // not know them. The problem is the same either way (tests); false only measures what the
   // rows save (`bench scale --closure-rows false`).
   bool closure_rows = true;
+  // Deadlock-aware: every route also comes with up to this many waits put in before its last
+  // arc (routing/wait_variants.hpp), each wait costing wait_cost; 0: prefixes only, as the paper.
+  // -1: the solver's default (SolverInfo::max_waits, resolved by the controller); build_problem
+  // reads it as 0.
+  int max_waits = -1;
+  double wait_cost = 0.001;
   RouteSearch route_search = RouteSearch::full;
   // RouteSearch::windowed: closed arcs are priced within this many arcs of the AGV
   // (routing/local_distances.hpp); at least the horizon. Chosen by measurement (docs/bench/

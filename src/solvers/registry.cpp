@@ -77,9 +77,9 @@ std::vector<std::string> annealer_flags(SamplerKind sampler, bool reverse) {
 }
 
 Entry annealer(const std::string& name, SamplerKind sampler, bool reverse, bool by_components = false,
-               const std::string& start = "greedy", bool presolve = false) {
-  SolverInfo info{name,  SolverKind::annealer, sampler, reverse, by_components, annealer_flags(sampler, reverse),
-                  start, presolve};
+               const std::string& start = "greedy", bool presolve = false, int max_waits = 0) {
+  SolverInfo info{name,     SolverKind::annealer, sampler, reverse, by_components, annealer_flags(sampler, reverse),
+                  start,    presolve,             max_waits};
   return {info, [](const SolverInfo& i, const SolverOptions& o) { return make_annealer(i, o); }};
 }
 
@@ -97,13 +97,18 @@ const std::vector<Entry>& entries() {
        }},
       {{"greedy-paper", SolverKind::heuristic, SamplerKind::none, false, false, {}},
        [](const SolverInfo&, const SolverOptions&) { return std::make_unique<GreedySolver>("greedy-paper", greedy_paper_plan); }},
-      {{"exact", SolverKind::exact, SamplerKind::none, false, false, {"--time-limit", "--threads", "--presolve"}},
+      // Timed routes with one wait: more tasks than PIBT in 82 % of bench robustness's runs (76 %
+      // without); docs/deadlocks.md, "Timed routes".
+      {{"exact", SolverKind::exact, SamplerKind::none, false, false, {"--time-limit", "--threads", "--presolve"},
+        "greedy", false, /*max_waits=*/1},
        [](const SolverInfo&, const SolverOptions& o) { return std::make_unique<ExactSolver>(o); }},
       annealer("sa", SamplerKind::sa, false),
       annealer("sa-reverse", SamplerKind::sa, true),
       // By components after the presolve: 4x faster than the whole problem at 2,000 AGVs and
       // closer to the optimum (docs/bench/scale.md, "sa-onehot by components after the presolve").
-      annealer("sa-onehot", SamplerKind::sa_onehot, false, /*by_components=*/true, "greedy", /*presolve=*/true),
+      // Timed routes with one wait, as exact (80 % of bench robustness's runs >= PIBT, 77 % without).
+      annealer("sa-onehot", SamplerKind::sa_onehot, false, /*by_components=*/true, "greedy", /*presolve=*/true,
+               /*max_waits=*/1),
       annealer("sa-onehot-reverse", SamplerKind::sa_onehot, true),
       annealer("sqa-forward", SamplerKind::sqa, false),
       // The presolve: 3x fewer fallbacks in bench robustness and the optimum in 100 % of bench

@@ -72,6 +72,10 @@ struct SolverInfo {
   std::vector<std::string> options;  // the command-line flags of SolverOptions it reads
   std::string start = "greedy";      // reverse annealers: the heuristic whose plan they start from
   bool presolve = false;       // annealers by components: dominated routes dropped first unless told otherwise
+  // Timed routes its periods get unless --max-waits says otherwise (CandidateOptions::max_waits,
+  // routing/wait_variants.hpp): the waits put into every candidate route. 1 where measured to
+  // help (exact, sa-onehot: docs/deadlocks.md, "Timed routes"), else 0.
+  int max_waits = 0;
   bool yields_samples() const { return kind == SolverKind::annealer; }
 };
 

@@ -81,4 +81,23 @@ RoutingProblem random_plant_problem(const Plant& plant, std::uint64_t seed, int 
   return build_problem(plant, distances, fleet, options(horizon, candidates));
 }
 
+std::vector<AgvPlanState> random_restricted_fleet(const Plant& plant, std::uint64_t seed, int agvs, bool next_goals,
+                                                  int no_stop_draws, double no_stop_share) {
+  Rng rng(seed);
+  std::vector<RouteRestrictions::ClosedArc> shared;
+  for (int k = 0; k < 4; ++k) shared.push_back({static_cast<int>(rng.below(plant.num_arcs())), 3});
+  std::vector<AgvPlanState> fleet(agvs);
+  for (AgvPlanState& agv : fleet) {
+    agv.node = static_cast<int>(rng.below(plant.num_nodes()));
+    agv.goal = rng.below(8) == 0 ? -1 : plant.stations()[rng.below(plant.stations().size())];
+    if (next_goals && agv.goal >= 0 && rng.below(3) == 0)
+      agv.next_goal = plant.stations()[rng.below(plant.stations().size())];
+    agv.blocked = rng.below(3) == 0;
+    if (rng.below(4) != 0) agv.restrictions.closed_arcs = shared;
+    for (int k = 0; k < no_stop_draws; ++k)
+      if (rng.uniform() < no_stop_share) agv.restrictions.no_stop.push_back(static_cast<int>(rng.below(plant.num_nodes())));
+  }
+  return fleet;
+}
+
 }  // namespace agvroute::testkit

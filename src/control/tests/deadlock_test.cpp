@@ -251,11 +251,12 @@ TEST(DeadlockAware, OnAOneWayPlantTheDeadlockAwareProblemIsThePapers) {
   config.candidates.onward_past_pickup = false;
   config.candidates.onward_past_dropoff = false;
   config.traffic.pibt_candidates = false;
+  config.candidates.max_waits = 0;  // exact's timed routes (routing/wait_variants.hpp) are the aware problem's too
   const SimulationResult aware = simulate(Plant::default_plant(), *exact, config);
   EXPECT_EQ(paper.positions, aware.positions);
   EXPECT_GT(paper.completed_tasks, 0);
-  // Routes that go on past a pick-up or a drop-off (and PIBT's plan among the candidates, off
-  // here) are the differences; over 200 periods the onward routes past the pick-up complete more
+  // Routes that go on past a pick-up or a drop-off (and PIBT's plan among the candidates and
+  // timed routes, off here) are the differences; over 200 periods the onward routes past the pick-up complete more
   // (310 against 294 tasks, seed 1; both compared without those past the drop-off).
   config.candidates.onward_past_pickup = true;
   const SimulationResult onward = simulate(Plant::default_plant(), *exact, config);

@@ -10,7 +10,9 @@
 // by default (greedy, exact and sa-onehot on all three plants), and where sa-onehot began to
 // plan by conflict components after the presolve of dominated routes (sa-onehot, all three), and
 // where the corridor flow became one only where the traffic contests a corridor (greedy, exact
-// and sa-onehot on the two-way warehouse; the others have no two-way through corridor); a
+// and sa-onehot on the two-way warehouse; the others have no two-way through corridor), and
+// where exact and sa-onehot began to get timed routes by default (routing/wait_variants.hpp;
+// exact and sa-onehot, all three); a
 // change of any AGV's position, task or event in any step changes them. When a change of
 // behaviour is intended, rerun with AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and
 // say why in the commit.
@@ -74,16 +76,16 @@ TEST_P(GoldenTraces, StepForStepAsRecorded) {
 INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
                          ::testing::Values(
                              Golden{"default", "greedy", 0x8c455842fbfcc496ull}  /* 322 tasks */,
-                             Golden{"default", "exact", 0x5b0b45db17a0bfbdull}  /* 321 tasks */,
-                             Golden{"default", "sa-onehot", 0x666df4a2c1469fa9ull}  /* 322 tasks */,
+                             Golden{"default", "exact", 0xcf8f71d79322a7eeull}  /* 316 tasks */,
+                             Golden{"default", "sa-onehot", 0x8579f22d5d1f29e9ull}  /* 320 tasks */,
                              Golden{"default", "pibt", 0x450141ea150cd9d4ull}  /* 311 tasks */,
                              Golden{"warehouse-two-way", "greedy", 0x657b36a6516c5b2eull}  /* 203 tasks */,
-                             Golden{"warehouse-two-way", "exact", 0x14e05587fa6e2536ull}  /* 208 tasks */,
-                             Golden{"warehouse-two-way", "sa-onehot", 0xe647d55a4d2d9f07ull}  /* 216 tasks */,
+                             Golden{"warehouse-two-way", "exact", 0x82f05d93e9532409ull}  /* 220 tasks */,
+                             Golden{"warehouse-two-way", "sa-onehot", 0x0bf872cdfa2700b0ull}  /* 217 tasks */,
                              Golden{"warehouse-two-way", "pibt", 0x051e6c7f5c5cc8b7ull}  /* 19 tasks */,
                              Golden{"mixed", "greedy", 0xb3f7c7ede8fab95full}  /* 191 tasks */,
-                             Golden{"mixed", "exact", 0x93698b96fa8bfff1ull}  /* 197 tasks */,
-                             Golden{"mixed", "sa-onehot", 0x6e7081fb4bdf6bb5ull}  /* 194 tasks */,
+                             Golden{"mixed", "exact", 0xb124cf2b293ca129ull}  /* 187 tasks */,
+                             Golden{"mixed", "sa-onehot", 0xbbfe284a0ce3ecb4ull}  /* 179 tasks */,
                              Golden{"mixed", "pibt", 0xe10543bd3f00f3a6ull}  /* 2 tasks */),
                          [](const auto& info) {
                            std::string name = std::string(info.param.plant) + "_" + info.param.solver;

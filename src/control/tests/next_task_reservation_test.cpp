@@ -18,6 +18,10 @@ SimulationConfig config_with(bool onward_past_dropoff, int iterations) {
   SimulationConfig config;
   config.iterations = iterations;
   config.candidates.onward_past_dropoff = onward_past_dropoff;
+  // Prefixes only, as when the gain below was pinned: with exact's timed routes
+  // (routing/wait_variants.hpp) 100 periods are too few to tell (148 against 153 tasks); over
+  // 500 periods they show it too (815 and 808 against 796 and 780, seeds 1 and 2).
+  config.candidates.max_waits = 0;
   return config;
 }
 

@@ -142,6 +142,7 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   config.candidates.priced_closures = true;
   config.candidates.route_search = RouteSearch::windowed;
   config.candidates.window_radius = 5;
+  config.candidates.max_waits = 2;
   config.dispatch = TaskDispatch::assignment;
   const auto summary = nlohmann::json::parse(summary_json(simulate(plant, *controller, config)).dump());
   const auto& settings = summary.at("settings");
@@ -156,6 +157,7 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   EXPECT_EQ(settings.at("priced_closures"), true);
   EXPECT_EQ(settings.at("route_search"), "windowed");
   EXPECT_EQ(settings.at("window_radius"), 5);
+  EXPECT_EQ(settings.at("max_waits"), 2);
   EXPECT_EQ(settings.at("dispatch"), "assignment");
   EXPECT_EQ(settings.at("objective"), "deadlock-aware");
 }
@@ -186,4 +188,28 @@ TEST(Simulator, WindowedRouteSearchRunsCollisionFreeOnATwoWayGrid) {
   const int full = tasks(RouteSearch::full), windowed = tasks(RouteSearch::windowed);
   EXPECT_GT(full, 0);
   EXPECT_GE(windowed, 0.8 * full) << "full " << full << ", windowed " << windowed;
+}
+
+// Timed routes (routing/wait_variants.hpp) by default where measured to help: the solver's
+// default waits, --max-waits over it, none under the paper's objective; summary.json says which.
+TEST(Simulator, TimedRoutesAreTheSolversDefaultAndTheSummarySaysSo) {
+  const Plant plant = Plant::default_plant();
+  auto waits = [&](const std::string& solver, int max_waits, Objective objective) {
+    auto controller = make_controller(solver, {});
+    SimulationConfig config;
+    config.agvs = 3;
+    config.iterations = 2;
+    config.candidates.max_waits = max_waits;
+    config.candidates.objective = objective;
+    const auto summary = nlohmann::json::parse(summary_json(simulate(plant, *controller, config)).dump());
+    return summary.at("settings").at("max_waits").get<int>();
+  };
+  EXPECT_EQ(waits("exact", -1, Objective::deadlock_aware), 1);
+  EXPECT_EQ(waits("sa-onehot", -1, Objective::deadlock_aware), 1);
+  EXPECT_EQ(waits("greedy", -1, Objective::deadlock_aware), 0);
+  EXPECT_EQ(waits("sqa-reverse", -1, Objective::deadlock_aware), 0);
+  EXPECT_EQ(waits("pibt", -1, Objective::deadlock_aware), 0);
+  EXPECT_EQ(waits("greedy", 2, Objective::deadlock_aware), 2);
+  EXPECT_EQ(waits("exact", 0, Objective::deadlock_aware), 0);
+  EXPECT_EQ(waits("exact", -1, Objective::paper), 0);
 }

@@ -3,7 +3,12 @@
 #include <cstdio>
 #include <string>
 
+#include <map>
+#include <sstream>
+#include <vector>
+
 #include "experiments/benchmarks.hpp"
+#include "testing/scratch_dir.hpp"
 
 using namespace agvroute;
 
@@ -20,12 +25,22 @@ TEST(RobustnessBench, CoversEveryFamilyWithThirtyGeneratedPlantsAndTheRepoPlants
   EXPECT_EQ(repo, 3);
 }
 
-TEST(RobustnessBench, PrintsARowPerSolverAgainstPibt) {
+namespace {
+
+// Greedy against PIBT on the first two plants of the quick benchmark.
+experiments::RobustnessBenchConfig two_plants_greedy(int periods) {
   experiments::RobustnessBenchConfig config;
   config.plants = experiments::robustness_plants(1, true);
   config.plants.resize(2);
   config.solvers = {"greedy"};
-  config.simulation.iterations = 5;
+  config.simulation.iterations = periods;
+  return config;
+}
+
+}  // namespace
+
+TEST(RobustnessBench, PrintsARowPerSolverAgainstPibt) {
+  experiments::RobustnessBenchConfig config = two_plants_greedy(5);
   std::FILE* out = std::tmpfile();
   experiments::run_robustness_bench(config, out);
   std::rewind(out);
@@ -34,4 +49,42 @@ TEST(RobustnessBench, PrintsARowPerSolverAgainstPibt) {
   std::fclose(out);
   EXPECT_NE(text.find("| greedy | 2 |"), std::string::npos) << text;
   EXPECT_EQ(text.find("| pibt |"), std::string::npos) << text;  // the reference runs, but was not asked for
+}
+
+// The runs file gives every run's steps per shortest step (lifelong_stats' detour) beside
+// PIBT's on the same plant, fleet and tasks: whether a run below PIBT lost by its routing or by
+// the tasks it happened to get. No route is shorter than the shortest way: every figure >= 1.
+class RobustnessBenchRuns : public testkit::ScratchDirTest {};
+
+TEST_F(RobustnessBenchRuns, TheRunsFileGivesStepsPerShortestStepBesidePibts) {
+  experiments::RobustnessBenchConfig config = two_plants_greedy(40);
+  config.runs_csv = (dir_ / "runs.csv").string();
+  std::FILE* out = std::tmpfile();
+  experiments::run_robustness_bench(config, out);
+  std::fclose(out);
+  std::istringstream csv(testkit::slurp(config.runs_csv));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_NE(line.find(",steps_per_shortest,pibt_steps_per_shortest"), std::string::npos) << line;
+  std::map<std::string, double> pibt;  // plant -> PIBT's own figure
+  std::vector<std::pair<std::string, double>> greedy_pibt;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    for (std::stringstream s(line); std::getline(s, cells.emplace_back(), ',');) {}
+    cells.pop_back();
+    ASSERT_EQ(cells.size(), 15u) << line;
+    const double own = std::stod(cells[13]), reference = std::stod(cells[14]);
+    EXPECT_GE(own, 1.0) << line;
+    EXPECT_GE(reference, 1.0) << line;
+    if (cells[3] == "pibt") {
+      EXPECT_EQ(own, reference) << line;
+      pibt[cells[0]] = own;
+    } else {
+      greedy_pibt.emplace_back(cells[0], reference);
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+  for (const auto& [plant, reference] : greedy_pibt) EXPECT_EQ(pibt.at(plant), reference) << plant;
 }

@@ -7,6 +7,7 @@
 #include "routing/candidates.hpp"
 #include "routing/local_distances.hpp"
 #include "routing/windowed_routes.hpp"
+#include "testing/random_instances.hpp"
 #include "testing/small_plants.hpp"
 #include "util/rng.hpp"
 
@@ -161,18 +162,7 @@ TEST(BuildProblem, WindowedRoutesKeepTheRestrictionsOnRandomPlants) {
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     const Plant plant = random_plant(seed + 50, seed % 2 ? 0.3 : 0.0);
     const DistanceTable table(plant);
-    Rng rng(seed);
-    std::vector<RouteRestrictions::ClosedArc> shared;
-    for (int k = 0; k < 4; ++k) shared.push_back({static_cast<int>(rng.below(plant.num_arcs())), 3});
-    std::vector<AgvPlanState> fleet(150);
-    for (AgvPlanState& agv : fleet) {
-      agv.node = static_cast<int>(rng.below(plant.num_nodes()));
-      agv.goal = rng.below(8) == 0 ? -1 : plant.stations()[rng.below(plant.stations().size())];
-      if (agv.goal >= 0 && rng.below(3) == 0) agv.next_goal = plant.stations()[rng.below(plant.stations().size())];
-      agv.blocked = rng.below(3) == 0;
-      if (rng.below(4) != 0) agv.restrictions.closed_arcs = shared;
-      if (rng.below(3) == 0) agv.restrictions.no_stop.push_back(static_cast<int>(rng.below(plant.num_nodes())));
-    }
+    const std::vector<AgvPlanState> fleet = testkit::random_restricted_fleet(plant, seed, 150, true, 1, 1.0 / 3);
     CandidateOptions options;
     options.route_search = RouteSearch::windowed;
     const RoutingProblem problem = build_problem(plant, table, fleet, options);
@@ -184,6 +174,7 @@ TEST(BuildProblem, WindowedRoutesKeepTheRestrictionsOnRandomPlants) {
         EXPECT_EQ(plant.index_of(route.nodes.front()), fleet[i].node);
         EXPECT_LE(static_cast<int>(route.nodes.size()), options.horizon + 1);
         for (std::size_t k = 0; k + 1 < route.nodes.size(); ++k) {
+          if (route.nodes[k] == route.nodes[k + 1]) continue;  // a wait (routing/wait_variants.hpp)
           const int arc = plant.arc_between(plant.index_of(route.nodes[k]), plant.index_of(route.nodes[k + 1]));
           ASSERT_GE(arc, 0);
           for (const auto& c : fleet[i].restrictions.closed_arcs) EXPECT_NE(arc, c.arc) << "agv " << i;
