@@ -160,7 +160,9 @@ TEST(WaitVariants, TimedRoutesKeepTheRestrictionsOnRandomPlants) {
             ASSERT_GE(arc, 0);
             for (const auto& c : r.closed_arcs) EXPECT_NE(arc, c.arc) << "agv " << i;
           }
-          if (route.nodes.size() > 1) EXPECT_FALSE(contains(r.no_stop, plant.index_of(route.nodes.back())));
+          if (route.nodes.size() > 1) {
+            EXPECT_FALSE(contains(r.no_stop, plant.index_of(route.nodes.back())));
+          }
           if (!waits) continue;
           ++timed_routes;
           EXPECT_NE(route.nodes.back(), route.nodes[route.nodes.size() - 2]) << "a timed route ends on a move";
