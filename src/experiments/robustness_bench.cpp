@@ -151,21 +151,17 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
     }
   }
 
-  // PIBT's tasks and stall on each (plant, fleet).
-  std::map<std::pair<std::string, int>, const SimulationResult*> pibt;
-  std::map<std::pair<std::string, int>, double> pibt_detour;
+  // PIBT's run on each (plant, fleet).
+  std::map<std::pair<std::string, int>, const RunRow*> pibt;
   for (const RunRow& row : rows)
-    if (row.solver == kBaseline) {
-      pibt[{row.plant, row.agvs}] = &row.result;
-      pibt_detour[{row.plant, row.agvs}] = row.detour;
-    }
+    if (row.solver == kBaseline) pibt[{row.plant, row.agvs}] = &row;
 
   const int bound = config.stall_bound;
   std::map<std::string, Tally> tally;
   std::map<std::pair<std::string, std::string>, Tally> by_family;
   for (const RunRow& row : rows) {
     const SimulationResult& r = row.result;
-    const SimulationResult& ref = *pibt.at({row.plant, row.agvs});
+    const SimulationResult& ref = pibt.at({row.plant, row.agvs})->result;
     for (Tally* t : {&tally[row.solver], &by_family[{row.family, row.solver}]}) {
       ++t->runs;
       t->tasks += r.completed_tasks;
@@ -222,11 +218,12 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
                       "steps_per_shortest,pibt_steps_per_shortest\n";
     for (const RunRow& row : rows) {
       const SimulationResult& r = row.result;
-      const SimulationResult& ref = *pibt.at({row.plant, row.agvs});
+      const RunRow& reference = *pibt.at({row.plant, row.agvs});
+      const SimulationResult& ref = reference.result;
       csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{:.4f},{:.4f}\n", row.plant, row.family, row.agvs,
                          row.solver, r.completed_tasks, r.max_stall_periods, r.deadlocks_detected, r.deadlocks_resolved,
                          r.oldest_open_deadlock, r.collisions, r.fallbacks, ref.completed_tasks, ref.max_stall_periods,
-                         row.detour, pibt_detour.at({row.plant, row.agvs}));
+                         row.detour, reference.detour);
     }
     write_text_file_atomically(config.runs_csv, csv);
   }

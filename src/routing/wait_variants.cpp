@@ -1,7 +1,5 @@
 #include "routing/wait_variants.hpp"
 
-#include <algorithm>
-
 namespace agvroute {
 
 namespace {
