@@ -55,6 +55,10 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
                  "deadlock-aware: periods a contested corridor keeps its flow after its last contest, at least "
                  "(and while AGVs are in it or heading in)")
       ->capture_default_str()->check(whole_number(1, 1'000'000));
+  cmd.add_option("--corridor-flow-contests", config.traffic.corridor_flow_contests,
+                 "deadlock-aware: contests in a row (each at most 3 periods after the one before) that give a "
+                 "corridor its flow")
+      ->capture_default_str()->check(whole_number(1, 1'000'000));
   cmd.add_option("--priced-closures", config.candidates.priced_closures,
                  "deadlock-aware: route searches weigh a closed arc by its d* surcharge instead of as forbidden "
                  "(routes are still cut before it)")
@@ -104,8 +108,9 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
       ->capture_default_str()->check(whole_number(0, 10'000));
   cmd.add_option("--replan-every", config.replan_every,
                  "period-based solvers: execute this many steps of each plan, then plan again from a fresh snapshot, "
-                 "still H steps ahead (rolling re-planning; 0: once per period, as the paper)")
-      ->capture_default_str()->check(whole_number(0, 100));
+                 "still H steps ahead (rolling re-planning; 0: once per period, as the paper). Default: every step "
+                 "up to 500 AGVs, once per period above and under --objective paper")
+      ->check(whole_number(0, 100));
   cmd.add_option("--component-fallback", config.component_fallback,
                  "period-based solvers: a plan that breaks a constraint takes the greedy plan's routes only in the "
                  "conflict components where it does; false: the greedy plan for the whole period, as the paper")

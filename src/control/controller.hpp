@@ -77,6 +77,20 @@ inline int effective_max_waits(const CandidateOptions& options, const Controller
   return options.max_waits >= 0 ? options.max_waits : controller.default_max_waits();
 }
 
+// Rolling re-planning by default (SimulationConfig::replan_every = -1): a period-based
+// controller plans again after every step for fleets of up to kReplanEveryStepUpTo AGVs, and
+// once per period above, where three plans would no longer fit a one-second period on one core
+// (a plan costs about 0.25 ms per AGV for exact and 0.4 ms for sa-onehot on the 15k-node grid,
+// docs/bench/scale.md). Once per period under the paper's objective, and for PIBT, which plans
+// each step anyway. An explicit --replan-every wins.
+inline constexpr int kReplanEveryStepUpTo = 500;
+inline int effective_replan_every(int replan_every, const CandidateOptions& options, int agvs,
+                                  const Controller& controller) {
+  if (replan_every >= 0) return replan_every;
+  if (options.objective != Objective::deadlock_aware || !controller.pursues_objective()) return 0;
+  return agvs <= kReplanEveryStepUpTo ? 1 : 0;
+}
+
 // A controller by name; InputError naming --solver for an unknown one.
 std::unique_ptr<Controller> make_controller(const std::string& name, const SolverOptions& options);
 std::vector<std::string> controller_names();  // sorted

@@ -61,7 +61,8 @@ void PeriodController::start(const Plant& plant, const DistanceTable& distances,
     policies_.push_back(std::make_unique<DeadEndStack>(*corridors_, horizon, closed_arc_cost, traffic.dead_end_stack));
     if (traffic.corridor_flow)
       policies_.push_back(std::make_unique<CorridorFlow>(*corridors_, horizon, closed_arc_cost, traffic.drain_after,
-                                                       traffic.corridor_flow_contested ? traffic.corridor_flow_memory : 0));
+                                                       traffic.corridor_flow_contested ? traffic.corridor_flow_memory : 0,
+                                                       traffic.corridor_flow_contests));
   }
   if (traffic.sidings)
     policies_.push_back(

@@ -48,7 +48,7 @@ void check_config(const SimulationConfig& config) {
   if (config.candidates.candidates < 1) fail_input("--candidates", "must be at least 1");
   if (config.iterations < 0) fail_input("--iterations", "must be at least 0");
   if (config.settle_periods < 0) fail_input("--settle-periods", "must be at least 0");
-  if (config.replan_every < 0 || config.replan_every > config.candidates.horizon)
+  if (config.replan_every < -1 || config.replan_every > config.candidates.horizon)
     fail_input("--replan-every", fmt::format("{} steps: must be 0 (once per period) up to the horizon ({})",
                                              config.replan_every, config.candidates.horizon));
 }
@@ -67,6 +67,7 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
   // Random blocked windows become part of the run's configuration, so the summary lists them.
   SimulationConfig config = given;
   config.candidates.max_waits = effective_max_waits(config.candidates, controller);
+  config.replan_every = effective_replan_every(config.replan_every, config.candidates, config.agvs, controller);
   for (const BlockedWindow& w : person_windows(given.faults, plant, given.iterations * given.candidates.horizon,
                                                derive_seed(given.seed, seed_stream::people), 1.0 / given.speed_mps))
     config.faults.blocked.push_back(w);
@@ -203,6 +204,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
       {"corridor_flow", t.corridor_flow},
       {"corridor_flow_contested", t.corridor_flow_contested},
       {"corridor_flow_memory", t.corridor_flow_memory},
+      {"corridor_flow_contests", t.corridor_flow_contests},
       {"dead_end_stack", t.dead_end_stack},
       {"sidings", t.sidings},
       {"rescue_after", t.rescue_after},

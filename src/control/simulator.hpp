@@ -47,10 +47,12 @@ struct SimulationConfig {
   // the settling periods too. 0: none.
   int settle_periods = 0;
   // Rolling re-planning: the world executes this many steps of each plan, then the controller
-  // plans again from a fresh snapshot, still H steps ahead. 0 (the default): the whole period,
-  // one plan per period as in the paper. A period stays H steps for every count (stalls,
-  // deadlocks, the rescue); only the plans come more often. PIBT plans one step at a time anyway.
-  int replan_every = 0;
+  // plans again from a fresh snapshot, still H steps ahead. 0: the whole period, one plan per
+  // period as in the paper. -1 (the default): every step up to 500 AGVs, else once per period
+  // (effective_replan_every, control/controller.hpp). A period stays H steps for every count
+  // (stalls, deadlocks, the rescue); only the plans come more often. PIBT plans one step at a
+  // time anyway.
+  int replan_every = -1;
   // A plan that breaks a constraint takes the greedy plan's routes only in the conflict
   // components where it does (control/component_fallback.hpp; the default); false: the greedy
   // plan for the whole period, as the paper (its experiments set false).

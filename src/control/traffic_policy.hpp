@@ -26,6 +26,11 @@ struct TrafficPolicyOptions {
   // false: every corridor in use has one.
   bool corridor_flow_contested = true;
   int corridor_flow_memory = 3;
+  // With it: the contests in a row (each at most 3 periods after the one before) that start a
+  // flow. 2 before plans came every step; with them the conflict rows and the yield rule settle
+  // an occasional face-off, and 4 keeps the flow for corridors contested again and again
+  // (docs/deadlocks.md, "Planning every step").
+  int corridor_flow_contests = 4;
   bool dead_end_stack = true;  // a dead end takes AGVs last in, first out (false: one at a time)
   bool sidings = true;         // the yield rule: who gives way in a head-on meeting, and sidings
   int closed_arc_cost = 0;     // d* surcharge of an arc closed for now; 0 = automatic: 2 * horizon

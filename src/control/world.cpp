@@ -382,7 +382,7 @@ void World::dispatch(int t, const std::vector<int>& free) {
         tasks_.give_back(*agv.reserved);
         agv.reserved.reset();
       }
-      if (agv.reserved || !agv.task || !agv.loaded || broken) continue;
+      if (agv.reserved || !agv.task || !agv.loaded || broken || !within_reach(agv)) continue;
       const int dropoff = plant_.index_of(agv.task->dropoff);
       who.push_back(i);
       requests.push_back({dropoff, distances_.to_station(agv.node, dropoff)});
@@ -405,8 +405,15 @@ void World::dispatch(int t, const std::vector<int>& free) {
   }
 }
 
+// A loaded AGV asks for its next task once its drop-off is within the horizon: only then can a
+// period's routes reach past the drop-off, and the tasks are handed out in about the order the
+// AGVs become free, first come, as without reservations (not in the order they were loaded).
+bool World::within_reach(const AgvState& agv) const {
+  return distances_.to_station(agv.node, plant_.index_of(agv.task->dropoff)) <= config_.candidates.horizon;
+}
+
 // After the hand-outs, so that an AGV without a task is served before a reservation: every
-// loaded AGV that can move reserves its next task; one that cannot (broken down) gives its
+// loaded AGV that can move and is within reach of its drop-off reserves its next task; one that cannot (broken down) gives its
 // reservation back, so that it is the next task handed out (TaskSource::give_back).
 void World::reserve(int t) {
   for (int i = 0; i < size(); ++i) {
@@ -416,7 +423,7 @@ void World::reserve(int t) {
       tasks_.give_back(*agv.reserved);
       agv.reserved.reset();
     }
-    if (!agv.reserved && agv.task && agv.loaded && !broken) agv.reserved = tasks_.next();
+    if (!agv.reserved && agv.task && agv.loaded && !broken && within_reach(agv)) agv.reserved = tasks_.next();
   }
 }
 

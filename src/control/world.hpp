@@ -74,6 +74,7 @@ class World {
   void release_tasks(int t);
   void arrive(int t);
   void reserve(int t);
+  bool within_reach(const AgvState& agv) const;
   void dispatch(int t, const std::vector<int>& free);
   void take(int t, int i, const Task& task);
   void swap_tasks(int t);

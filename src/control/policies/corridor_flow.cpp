@@ -103,10 +103,11 @@ void CorridorFlow::apply(const FleetSnapshot& fleet, TrafficDecisions& decisions
     std::vector<std::vector<CorridorRequest>> at_end(2);
     for (const CorridorRequest& r : demand.requests[c]) at_end[r.end].push_back(r);
     if (contested_memory_ > 0) {
-      // Contested in two periods at most kRecontest apart: the flow starts; it lasts at least
-      // contested_memory_ periods past the last contest.
+      // Contested in contests_ periods, each at most kRecontest after the one before: the flow
+      // starts; it lasts at least contested_memory_ periods past the last contest.
       if (last_contest_[c] != fleet.period() && contested(fleet, occupants, at_end)) {
-        const bool again = last_contest_[c] >= 0 && fleet.period() - last_contest_[c] <= kRecontest;
+        streak_[c] = last_contest_[c] >= 0 && fleet.period() - last_contest_[c] <= kRecontest ? streak_[c] + 1 : 1;
+        const bool again = streak_[c] >= contests_;
         if (again || fleet.period() <= contested_until_[c]) contested_until_[c] = fleet.period() + contested_memory_;
         last_contest_[c] = fleet.period();
       }

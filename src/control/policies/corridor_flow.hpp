@@ -13,7 +13,8 @@
 //     closes too, so the corridor empties and the flow can turn.
 //   - Nobody outside may end a route on the junction the flow comes out onto.
 //   - With `contested_memory` > 0 (the default's 3), a corridor gets a flow only where the traffic
-//     asks for one: once it has been contested in two periods at most 3 apart; the flow then
+//     asks for one: once it has been contested in `contests` periods (the default's 4,
+//     TrafficPolicyOptions::corridor_flow_contests), each at most 3 after the one before; the flow then
 //     lasts while AGVs are in the corridor or heading in, and at least `contested_memory`
 //     periods after the last contest. Contested: AGVs inside want both ends, or an AGV on the
 //     junction in front of an end heads in there while those inside want to leave by it, or
@@ -34,11 +35,11 @@ namespace agvroute {
 class CorridorFlow final : public TrafficPolicy {
  public:
   CorridorFlow(const CorridorMap& map, int horizon, long closed_arc_cost, int drain_after = 2,
-               int contested_memory = 0)
+               int contested_memory = 0, int contests = 2)
       : map_(map), horizon_(horizon), closed_arc_cost_(closed_arc_cost), drain_after_(drain_after),
-        contested_memory_(contested_memory), flow_to_(map.corridors().size(), -1),
+        contested_memory_(contested_memory), contests_(contests), flow_to_(map.corridors().size(), -1),
         held_(map.corridors().size(), {0, 0}), at_start_(map.corridors().size(), {0, 0}),
-        contested_until_(map.corridors().size(), -1), last_contest_(map.corridors().size(), -1) {}
+        contested_until_(map.corridors().size(), -1), last_contest_(map.corridors().size(), -1), streak_(map.corridors().size(), 0) {}
   void apply(const FleetSnapshot& fleet, TrafficDecisions& decisions) override;
   // The end (0 or 1) corridor c's traffic flows to, or -1 while it is free.
   int flow_to(int c) const { return flow_to_[c]; }
@@ -59,9 +60,10 @@ class CorridorFlow final : public TrafficPolicy {
   const CorridorMap& map_;
   int horizon_;
   long closed_arc_cost_;
-  static constexpr int kRecontest = 3;  // periods between two contests that start a flow
+  static constexpr int kRecontest = 3;  // periods at most between two contests of a run
   int drain_after_;
   int contested_memory_;
+  int contests_;  // contests in a run that start a flow
   std::vector<int> flow_to_;                      // [corridor]
   std::vector<std::array<int, 2>> held_;          // [corridor][end]: periods a requester has waited there
   // held_ counts periods, not plans: with rolling re-planning (several plans a period) every plan
@@ -69,6 +71,7 @@ class CorridorFlow final : public TrafficPolicy {
   std::vector<std::array<int, 2>> at_start_;
   std::vector<int> contested_until_;  // [corridor]: the last period its flow lasts for sure, -1 before any
   std::vector<int> last_contest_;     // [corridor]: the last period it was contested, or -1
+  std::vector<int> streak_;           // [corridor]: contests in its current run, each within kRecontest of the last
   int counted_period_ = -1;
 };
 

@@ -86,6 +86,7 @@ TEST(ComponentFallback, AControllerKeepsTheSolversRoutesOutsideTheBrokenComponen
   config.agvs = 12;
   config.iterations = 60;
   config.seed = 2;
+  config.replan_every = 0;  // one plan a period, so that every period counts one fallback
   PeriodController by_components(std::make_unique<ExactButAgvZero>());
   const SimulationResult repaired = simulate(plant, by_components, config);
   config.component_fallback = false;

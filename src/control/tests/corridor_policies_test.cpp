@@ -165,7 +165,7 @@ TEST(CorridorFlow, WaitingAtTheClosedEndDrainsTheCorridor) {
 }
 
 // The flow where the traffic asks for one: a corridor gets its flow once it has been contested in
-// two periods at most 3 apart, and keeps it while it is in use and for at least its memory after
+// a run of periods, each at most 3 after the one before (2 of them here), and keeps it while it is in use and for at least its memory after
 // the last contest. AGV 0 in the through aisle x = 6 heads up to 61; AGV 1 on the top junction 63
 // wants down through it (to 58), so the two face each other at the aisle's top end. (A flow
 // everywhere, contested_memory 0, closes the top entry at once; the contested rule switched off
@@ -189,7 +189,7 @@ TEST(CorridorFlow, AContestedCorridorGetsAFlowWhileInUse) {
     EXPECT_TRUE(top_closed(everywhere, apart, 0));  // somebody is inside: the flow is on
   }
   constexpr int kMemory = 3;
-  CorridorFlow flow(map, kHorizon, kClosedCost, 2, kMemory);
+  CorridorFlow flow(map, kHorizon, kClosedCost, 2, kMemory, /*contests=*/2);
   EXPECT_FALSE(top_closed(flow, apart, 0));   // uncontested: no flow
   EXPECT_FALSE(top_closed(flow, facing, 1));  // the first contest alone starts none
   EXPECT_TRUE(top_closed(flow, facing, 3));   // the second, 2 periods later, does
@@ -208,6 +208,35 @@ TEST(CorridorFlow, AContestedCorridorGetsAFlowWhileInUse) {
   EXPECT_FALSE(top_closed(flow, empty, 52));
   EXPECT_FALSE(top_closed(flow, facing, 54));
   EXPECT_TRUE(top_closed(flow, facing, 55));
+}
+
+// With 4 contests in a run (the default): a face-off now and then starts no flow; one contested
+// again and again does, at its fourth contest. A gap of more than 3 periods starts the run anew.
+// (With the count switched off, 2 as before, the flow starts at the second contest: checked.)
+TEST(CorridorFlow, AFlowStartsOnlyAfterARunOfContests) {
+  const Plant plant = repo_plant("warehouse-two-way.json");
+  const DistanceTable distances(plant);
+  const CorridorMap map(plant);
+  const int top_entry = plant.arc_between(plant.index_of(63), plant.index_of(62));
+  const std::vector<AgvAt> facing = {{59, 61}, {63, 58}};
+  const std::vector<AgvAt> empty = {{2, 1}, {3, 1}};
+  auto top_closed = [&](CorridorFlow& flow, const std::vector<AgvAt>& agvs, int period) {
+    TrafficDecisions d = decisions_with_ranks({0.5, 0.5});
+    flow.apply(fleet_of(plant, distances, agvs, period), d);
+    return closes(d.restrictions[1], top_entry);
+  };
+  const TrafficPolicyOptions defaults;
+  ASSERT_EQ(defaults.corridor_flow_contests, 4);
+  CorridorFlow flow(map, kHorizon, kClosedCost, 2, defaults.corridor_flow_memory, defaults.corridor_flow_contests);
+  EXPECT_FALSE(top_closed(flow, facing, 0));
+  EXPECT_FALSE(top_closed(flow, facing, 3));
+  EXPECT_FALSE(top_closed(flow, empty, 5));
+  EXPECT_FALSE(top_closed(flow, facing, 6));   // three in a run
+  EXPECT_FALSE(top_closed(flow, empty, 8));
+  EXPECT_FALSE(top_closed(flow, facing, 11));  // 5 periods after the last: a new run
+  EXPECT_FALSE(top_closed(flow, facing, 12));
+  EXPECT_FALSE(top_closed(flow, facing, 13));
+  EXPECT_TRUE(top_closed(flow, facing, 14));   // the fourth in a run
 }
 
 // Priced closures (routing/priced_closures.hpp) on RHCR's kiva.map (cells (x, y)): the

@@ -12,7 +12,9 @@
 // where the corridor flow became one only where the traffic contests a corridor (greedy, exact
 // and sa-onehot on the two-way warehouse; the others have no two-way through corridor), and
 // where exact and sa-onehot began to get timed routes by default (routing/wait_variants.hpp;
-// exact and sa-onehot, all three); a
+// exact and sa-onehot, all three), and where period-based controllers began to plan every step
+// and loaded AGVs to reserve their next task only within reach of the drop-off, and a corridor
+// to get its flow only after four contests in a row (greedy, exact and sa-onehot, all three); a
 // change of any AGV's position, task or event in any step changes them. When a change of
 // behaviour is intended, rerun with AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and
 // say why in the commit.
@@ -75,17 +77,17 @@ TEST_P(GoldenTraces, StepForStepAsRecorded) {
 
 INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
                          ::testing::Values(
-                             Golden{"default", "greedy", 0x8c455842fbfcc496ull}  /* 322 tasks */,
-                             Golden{"default", "exact", 0xcf8f71d79322a7eeull}  /* 316 tasks */,
-                             Golden{"default", "sa-onehot", 0x8579f22d5d1f29e9ull}  /* 320 tasks */,
+                             Golden{"default", "greedy", 0x4e4a161b1f886de1ull}  /* 315 tasks */,
+                             Golden{"default", "exact", 0x7d5a03eed5308cebull}  /* 326 tasks */,
+                             Golden{"default", "sa-onehot", 0x53d0b12be8af6c0bull}  /* 314 tasks */,
                              Golden{"default", "pibt", 0x450141ea150cd9d4ull}  /* 311 tasks */,
-                             Golden{"warehouse-two-way", "greedy", 0x657b36a6516c5b2eull}  /* 203 tasks */,
-                             Golden{"warehouse-two-way", "exact", 0x82f05d93e9532409ull}  /* 220 tasks */,
-                             Golden{"warehouse-two-way", "sa-onehot", 0x0bf872cdfa2700b0ull}  /* 217 tasks */,
+                             Golden{"warehouse-two-way", "greedy", 0xff13961ed1200c05ull}  /* 81 tasks */,
+                             Golden{"warehouse-two-way", "exact", 0xe6f84bd90989a2c3ull}  /* 238 tasks */,
+                             Golden{"warehouse-two-way", "sa-onehot", 0x976eb08deb0b457cull}  /* 221 tasks */,
                              Golden{"warehouse-two-way", "pibt", 0x051e6c7f5c5cc8b7ull}  /* 19 tasks */,
-                             Golden{"mixed", "greedy", 0xb3f7c7ede8fab95full}  /* 191 tasks */,
-                             Golden{"mixed", "exact", 0xb124cf2b293ca129ull}  /* 187 tasks */,
-                             Golden{"mixed", "sa-onehot", 0xbbfe284a0ce3ecb4ull}  /* 179 tasks */,
+                             Golden{"mixed", "greedy", 0x3af55ea85a4869b4ull}  /* 215 tasks */,
+                             Golden{"mixed", "exact", 0x0e03c8d8d89c6efbull}  /* 219 tasks */,
+                             Golden{"mixed", "sa-onehot", 0x764ce3c1c8a9bdffull}  /* 223 tasks */,
                              Golden{"mixed", "pibt", 0xe10543bd3f00f3a6ull}  /* 2 tasks */),
                          [](const auto& info) {
                            std::string name = std::string(info.param.plant) + "_" + info.param.solver;

@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "control/checker.hpp"
+#include "control/controller.hpp"
 #include "control/simulator.hpp"
 #include "plant/plant.hpp"
 
@@ -22,6 +25,7 @@ SimulationConfig config_with(bool onward_past_dropoff, int iterations) {
   // (routing/wait_variants.hpp) 100 periods are too few to tell (148 against 153 tasks); over
   // 500 periods they show it too (815 and 808 against 796 and 780, seeds 1 and 2).
   config.candidates.max_waits = 0;
+  config.replan_every = 0;  // once per period: with a plan every step no AGV stands out a period's rest
   return config;
 }
 
@@ -117,6 +121,52 @@ TEST(NextTaskReservation, AReservationOfABrokenDownAgvIsNotLost) {
       break;
     }
   EXPECT_TRUE(moved_elsewhere);
+}
+
+// Wraps a controller and records, for every reservation, how far the AGV still was from its
+// drop-off when the controller first saw it (AgvStatus::after_dropoff appearing).
+class ReservationWatch final : public Controller {
+ public:
+  explicit ReservationWatch(std::unique_ptr<Controller> inner) : inner_(std::move(inner)) {}
+  std::string name() const override { return inner_->name(); }
+  std::string objective() const override { return inner_->objective(); }
+  int default_max_waits() const override { return inner_->default_max_waits(); }
+  void start(const Plant& plant, const DistanceTable& distances, const ControllerSetup& setup) override {
+    seen_.assign(setup.agvs, -1);
+    inner_->start(plant, distances, setup);
+  }
+  PlannedMoves plan(const FleetSnapshot& fleet) override {
+    for (int i = 0; i < fleet.size(); ++i) {
+      const AgvStatus& agv = fleet.agv(i);
+      if (agv.after_dropoff >= 0 && seen_[i] < 0) farthest = std::max(farthest, fleet.distances().distance(agv.node, agv.goal));
+      reservations += agv.after_dropoff >= 0 && seen_[i] < 0;
+      seen_[i] = agv.after_dropoff;
+    }
+    return inner_->plan(fleet);
+  }
+  int farthest = -1, reservations = 0;
+
+ private:
+  std::unique_ptr<Controller> inner_;
+  std::vector<int> seen_;
+};
+
+// A loaded AGV asks for its next task only once its drop-off is within the horizon (the
+// period's routes can reach past it no sooner), so tasks go out in about the order the AGVs
+// become free. With reservations at the pick-up (the rule before) AGVs are seen reserved
+// 10 and more arcs before their drop-offs on this plant.
+TEST(NextTaskReservation, ALoadedAgvReservesOnlyWithinReachOfItsDropOff) {
+  const Plant plant = Plant::default_plant();
+  for (const char* name : {"greedy", "exact"}) {
+    ReservationWatch watch(make_controller(name, {}));
+    SimulationConfig config = config_with(true, 60);
+    config.replan_every = 1;  // a fresh snapshot after every step, so each reservation is seen as it is made
+    const SimulationResult result = simulate(plant, watch, config);
+    EXPECT_GT(watch.reservations, 50) << name;
+    EXPECT_GE(watch.farthest, 1) << name;
+    EXPECT_LE(watch.farthest, config.candidates.horizon) << name;
+    EXPECT_EQ(result.collisions, 0) << name;
+  }
 }
 
 // The repo's two-way plants and the seeded endless task list: every run replays clean.

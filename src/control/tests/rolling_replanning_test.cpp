@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "control/checker.hpp"
+#include "control/controller.hpp"
 #include "control/simulator.hpp"
 #include "plant/plant.hpp"
 #include "testing/small_plants.hpp"
@@ -59,12 +60,41 @@ TEST(RollingReplanning, ReplanningEveryHorizonIsPlanningOncePerPeriod) {
   SimulationConfig config;
   config.agvs = 12;
   config.iterations = 40;
+  config.replan_every = 0;  // once per period (the default plans every step at this fleet size)
   auto exact = make_controller("exact", {});
   const SimulationResult once = simulate(Plant::default_plant(), *exact, config);
   config.replan_every = config.candidates.horizon;
   const SimulationResult every_horizon = simulate(Plant::default_plant(), *exact, config);
   EXPECT_EQ(once.positions, every_horizon.positions);
   EXPECT_EQ(once.completed_tasks, every_horizon.completed_tasks);
+}
+
+// The default (-1): every step up to kReplanEveryStepUpTo AGVs, once per period above, and
+// once per period under the paper's objective and for PIBT; an explicit count wins.
+TEST(RollingReplanning, TheDefaultPlansEveryStepForFleetsThatFitAPeriod) {
+  auto exact = make_controller("exact", {});
+  auto pibt = make_controller("pibt", {});
+  CandidateOptions aware, paper;
+  paper.objective = Objective::paper;
+  EXPECT_EQ(effective_replan_every(-1, aware, 20, *exact), 1);
+  EXPECT_EQ(effective_replan_every(-1, aware, kReplanEveryStepUpTo, *exact), 1);
+  EXPECT_EQ(effective_replan_every(-1, aware, kReplanEveryStepUpTo + 1, *exact), 0);
+  EXPECT_EQ(effective_replan_every(-1, paper, 20, *exact), 0);
+  EXPECT_EQ(effective_replan_every(-1, aware, 20, *pibt), 0);
+  EXPECT_EQ(effective_replan_every(2, aware, 20, *exact), 2);
+  EXPECT_EQ(effective_replan_every(0, aware, 20, *exact), 0);
+
+  // What a run does and its summary says: the default plant, 12 AGVs.
+  SimulationConfig config;
+  config.agvs = 12;
+  config.iterations = 10;
+  const SimulationResult by_default = simulate(Plant::default_plant(), *exact, config);
+  EXPECT_EQ(summary_json(by_default)["settings"]["replan_every"], 1);
+  config.replan_every = 1;
+  EXPECT_EQ(simulate(Plant::default_plant(), *exact, config).positions, by_default.positions);
+  config.replan_every = -1;
+  config.candidates.objective = Objective::paper;
+  EXPECT_EQ(summary_json(simulate(Plant::default_plant(), *exact, config))["settings"]["replan_every"], 0);
 }
 
 TEST(RollingReplanning, MoreStepsThanTheHorizonIsAnInputError) {

@@ -136,6 +136,7 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   config.iterations = 3;
   config.traffic.corridor_flow = false;
   config.traffic.corridor_flow_memory = 9;
+  config.traffic.corridor_flow_contests = 5;
   config.traffic.pibt_candidates = false;
   config.traffic.rescue_after = 7;
   config.candidates.onward_past_dropoff = false;
@@ -149,6 +150,7 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   EXPECT_EQ(settings.at("corridor_flow"), false);
   EXPECT_EQ(settings.at("corridor_flow_contested"), true);
   EXPECT_EQ(settings.at("corridor_flow_memory"), 9);
+  EXPECT_EQ(settings.at("corridor_flow_contests"), 5);
   EXPECT_EQ(settings.at("pibt_candidates"), false);
   EXPECT_EQ(settings.at("traffic_blocks"), true);
   EXPECT_EQ(settings.at("rescue_after"), 7);
