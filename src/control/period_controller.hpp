@@ -13,9 +13,11 @@
 // The priority order, as in PIBT: the AGV that has been after its current goal longest goes
 // first; fixed tie-breakers drawn from the seed.
 //
-// Rolling re-planning (ControllerSetup::replan_every = K < H): plan() still plans H steps but
-// returns the first K, so the world asks again within the period; the k-th plan of a period
-// solves with its own seed (derived from the period's) and is dumped as NNNNNN-k.json.
+// Rolling re-planning (ControllerSetup::replan_every = K < H; the simulator's default is K = 1
+// up to 500 AGVs, effective_replan_every in control/controller.hpp): plan() still plans H steps
+// but returns the first K, so the world asks again within the period; the k-th plan of a period
+// solves with its own seed (derived from the period's) and is dumped as NNNNNN-k.json. The
+// traffic policies count periods, not plans, so their rules mean the same for every K.
 #include <memory>
 #include <optional>
 #include <vector>

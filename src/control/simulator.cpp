@@ -148,7 +148,11 @@ class RecordingGreedy final : public Solver {
 std::vector<RoutingProblem> record_greedy_problems(const Plant& plant, const SimulationConfig& config) {
   std::vector<RoutingProblem> problems;
   PeriodController recorder(std::make_unique<RecordingGreedy>(problems));
-  simulate(plant, recorder, config);
+  // One problem a period unless asked otherwise: the benchmarks that solve these again count
+  // periods (bench exact, quality, penalties).
+  SimulationConfig once = config;
+  if (once.replan_every < 0) once.replan_every = 0;
+  simulate(plant, recorder, once);
   return problems;
 }
 

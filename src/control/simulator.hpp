@@ -107,7 +107,7 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
                           const ProgressCallback& progress = {});
 
 // Every period's problem of a run under the greedy controller: the problems the experiments
-// and benchmarks measure solvers on.
+// and benchmarks measure solvers on (one a period, unless config.replan_every asks for more).
 std::vector<RoutingProblem> record_greedy_problems(const Plant& plant, const SimulationConfig& config);
 
 // summary.json and trace.json (formats in README.md). summary.json adds "objective",
