@@ -1,4 +1,7 @@
 // The corridor map and the two corridor policies: the dead-end stack and the corridor flow.
+#include <tuple>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "control/policies/corridor_flow.hpp"
@@ -164,25 +167,36 @@ TEST(CorridorFlow, WaitingAtTheClosedEndDrainsTheCorridor) {
   EXPECT_TRUE(closes(d.restrictions[2], bottom_entry));
 }
 
-// The flow where the traffic asks for one: a corridor gets its flow once it has been contested in
-// a run of periods, each at most 3 after the one before (2 of them here), and keeps it while it is in use and for at least its memory after
-// the last contest. AGV 0 in the through aisle x = 6 heads up to 61; AGV 1 on the top junction 63
-// wants down through it (to 58), so the two face each other at the aisle's top end. (A flow
-// everywhere, contested_memory 0, closes the top entry at once; the contested rule switched off
-// fails this test.)
-TEST(CorridorFlow, AContestedCorridorGetsAFlowWhileInUse) {
+// The two-way warehouse's through aisle x = 6: AGV 0 inside heads up to 61; AGV 1 on the top
+// junction 63 wants down through it (to 58), so the two face each other at the aisle's top end.
+struct AisleTop {
   const Plant plant = repo_plant("warehouse-two-way.json");
-  const DistanceTable distances(plant);
-  const CorridorMap map(plant);
+  const DistanceTable distances{plant};
+  const CorridorMap map{plant};
   const int top_entry = plant.arc_between(plant.index_of(63), plant.index_of(62));
   const std::vector<AgvAt> facing = {{59, 61}, {63, 58}};
   const std::vector<AgvAt> apart = {{59, 61}, {3, 1}};  // AGV 1 elsewhere, heading elsewhere
   const std::vector<AgvAt> empty = {{2, 1}, {3, 1}};    // nobody in the aisle or heading in
-  auto top_closed = [&](CorridorFlow& flow, const std::vector<AgvAt>& agvs, int period) {
+  // Whether the flow closes the aisle's top entry in this period (to everyone alike).
+  bool top_closed(CorridorFlow& flow, const std::vector<AgvAt>& agvs, int period) const {
     TrafficDecisions d = decisions_with_ranks({0.5, 0.5});
     flow.apply(fleet_of(plant, distances, agvs, period), d);
-    EXPECT_EQ(closes(d.restrictions[0], top_entry), closes(d.restrictions[1], top_entry));  // for everyone
+    EXPECT_EQ(closes(d.restrictions[0], top_entry), closes(d.restrictions[1], top_entry));
     return closes(d.restrictions[1], top_entry);
+  }
+};
+
+// The flow where the traffic asks for one: a corridor gets its flow once it has been contested in
+// a run of periods, each at most 3 after the one before (2 of them here), and keeps it while it
+// is in use and for at least its memory after the last contest. (A flow everywhere,
+// contested_memory 0, closes the top entry at once; the contested rule switched off fails this
+// test.)
+TEST(CorridorFlow, AContestedCorridorGetsAFlowWhileInUse) {
+  const AisleTop aisle;
+  const auto& [facing, apart, empty] = std::tie(aisle.facing, aisle.apart, aisle.empty);
+  const CorridorMap& map = aisle.map;
+  auto top_closed = [&](CorridorFlow& flow, const std::vector<AgvAt>& agvs, int period) {
+    return aisle.top_closed(flow, agvs, period);
   };
   {
     CorridorFlow everywhere(map, kHorizon, kClosedCost, 2, /*contested_memory=*/0);
@@ -214,20 +228,15 @@ TEST(CorridorFlow, AContestedCorridorGetsAFlowWhileInUse) {
 // again and again does, at its fourth contest. A gap of more than 3 periods starts the run anew.
 // (With the count switched off, 2 as before, the flow starts at the second contest: checked.)
 TEST(CorridorFlow, AFlowStartsOnlyAfterARunOfContests) {
-  const Plant plant = repo_plant("warehouse-two-way.json");
-  const DistanceTable distances(plant);
-  const CorridorMap map(plant);
-  const int top_entry = plant.arc_between(plant.index_of(63), plant.index_of(62));
-  const std::vector<AgvAt> facing = {{59, 61}, {63, 58}};
-  const std::vector<AgvAt> empty = {{2, 1}, {3, 1}};
+  const AisleTop aisle;
+  const auto& [facing, empty] = std::tie(aisle.facing, aisle.empty);
   auto top_closed = [&](CorridorFlow& flow, const std::vector<AgvAt>& agvs, int period) {
-    TrafficDecisions d = decisions_with_ranks({0.5, 0.5});
-    flow.apply(fleet_of(plant, distances, agvs, period), d);
-    return closes(d.restrictions[1], top_entry);
+    return aisle.top_closed(flow, agvs, period);
   };
   const TrafficPolicyOptions defaults;
   ASSERT_EQ(defaults.corridor_flow_contests, 4);
-  CorridorFlow flow(map, kHorizon, kClosedCost, 2, defaults.corridor_flow_memory, defaults.corridor_flow_contests);
+  CorridorFlow flow(aisle.map, kHorizon, kClosedCost, 2, defaults.corridor_flow_memory,
+                    defaults.corridor_flow_contests);
   EXPECT_FALSE(top_closed(flow, facing, 0));
   EXPECT_FALSE(top_closed(flow, facing, 3));
   EXPECT_FALSE(top_closed(flow, empty, 5));
