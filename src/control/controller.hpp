@@ -80,7 +80,7 @@ inline int effective_max_waits(const CandidateOptions& options, const Controller
 // Rolling re-planning by default (SimulationConfig::replan_every = -1): a period-based
 // controller plans again after every step for fleets of up to kReplanEveryStepUpTo AGVs, and
 // once per period above, where three plans would no longer fit a one-second period on one core
-// (a plan costs about 0.25 ms per AGV for exact and 0.4 ms for sa-onehot on the 15k-node grid,
+// (a plan costs about 0.25 ms per AGV for exact and 0.35 ms for sa-onehot on the 15k-node grid,
 // docs/bench/scale.md). Once per period under the paper's objective, and for PIBT, which plans
 // each step anyway. An explicit --replan-every wins.
 inline constexpr int kReplanEveryStepUpTo = 500;

@@ -413,8 +413,9 @@ bool World::within_reach(const AgvState& agv) const {
 }
 
 // After the hand-outs, so that an AGV without a task is served before a reservation: every
-// loaded AGV that can move and is within reach of its drop-off reserves its next task; one that cannot (broken down) gives its
-// reservation back, so that it is the next task handed out (TaskSource::give_back).
+// loaded AGV that can move and is within reach of its drop-off reserves its next task; one that
+// cannot move (broken down) gives its reservation back, so that it is the next task handed out
+// (TaskSource::give_back).
 void World::reserve(int t) {
   for (int i = 0; i < size(); ++i) {
     AgvState& agv = fleet_[i];
