@@ -20,7 +20,8 @@ class World {
  public:
   // `reserve_next_tasks`: a loaded AGV that can move, once its drop-off is within the horizon,
   // has its next task reserved from the task source (shown to the controller as
-  // AgvStatus::after_dropoff) and takes it on arrival at its drop-off. A reservation is not in the trace: the task is "assigned" when it is taken, and a
+  // AgvStatus::after_dropoff) and takes it on arrival at its drop-off. A reservation is not in
+  // the trace: the task is "assigned" when it is taken, and a
   // reservation held by an AGV that breaks down goes back to the source at once.
   World(const Plant& plant, const DistanceTable& distances, const SimulationConfig& config, SimulationResult& result,
         bool reserve_next_tasks = false);

@@ -138,8 +138,10 @@ class ReservationWatch final : public Controller {
   PlannedMoves plan(const FleetSnapshot& fleet) override {
     for (int i = 0; i < fleet.size(); ++i) {
       const AgvStatus& agv = fleet.agv(i);
-      if (agv.after_dropoff >= 0 && seen_[i] < 0) farthest = std::max(farthest, fleet.distances().distance(agv.node, agv.goal));
-      reservations += agv.after_dropoff >= 0 && seen_[i] < 0;
+      if (agv.after_dropoff >= 0 && seen_[i] < 0) {  // a reservation the controller sees for the first time
+        farthest = std::max(farthest, fleet.distances().distance(agv.node, agv.goal));
+        ++reservations;
+      }
       seen_[i] = agv.after_dropoff;
     }
     return inner_->plan(fleet);
