@@ -73,6 +73,10 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
   cmd.add_option("--rescue-hold", config.traffic.rescue_hold,
                  "deadlock-aware: periods a rescued AGV stays led by PIBT")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd.add_option("--rescue-no-progress", config.traffic.rescue_no_progress,
+                 "deadlock-aware: periods an AGV with a task may go without coming closer to its goal, moving or "
+                 "not, before PIBT leads it (a livelock; 0: off)")
+      ->capture_default_str()->check(whole_number(0, 1'000'000));
   cmd.add_option("--fault-traps", config.traffic.fault_traps,
                  "keep AGVs out of the nodes a broken-down AGV or a blocked resource cuts off from the rest of the "
                  "plant, unless their goal is there (docs/faults.md)")

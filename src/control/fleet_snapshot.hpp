@@ -17,6 +17,7 @@ struct AgvStatus {
   int after_dropoff = -1;  // loaded, with its next task reserved: that task's pick-up, else -1
   bool loaded = false;   // between pick-up and drop-off
   int stall_periods = 0; // consecutive periods with a task and no move
+  int no_progress_periods = 0;  // periods since it last came closer to its goal (control/progress_watch.hpp)
   int broken_steps = 0;  // broken down: steps until it is repaired (0: working)
 };
 

@@ -13,6 +13,7 @@ void JamRescue::start(const Plant& plant, const DistanceTable& distances, const 
   after_ = setup.traffic.rescue_after;
   seed_ = derive_seed(setup.seed, seed_stream::jam_rescue);
   hold_ = setup.traffic.rescue_hold;
+  no_progress_ = setup.traffic.rescue_no_progress;
   held_until_.assign(setup.agvs, -1);
   leader_ = -1;
 }
@@ -25,7 +26,9 @@ bool JamRescue::apply(const FleetSnapshot& fleet, PlannedMoves& moves) {
   for (int i = 0; i < n; ++i) {
     const AgvStatus& agv = fleet.agv(i);
     // A broken-down AGV stands because it must (control/faults.hpp), not because it is stuck.
-    if (agv.goal >= 0 && agv.broken_steps == 0 && agv.stall_periods >= after_) held_until_[i] = period + hold_;
+    // Stuck: it has stood, or moved without getting closer (a livelock), too long.
+    const bool stuck = agv.stall_periods >= after_ || (no_progress_ > 0 && agv.no_progress_periods >= no_progress_);
+    if (agv.goal >= 0 && agv.broken_steps == 0 && stuck) held_until_[i] = period + hold_;
     led[i] = agv.goal >= 0 && held_until_[i] >= period;
     any = any || led[i];
   }

@@ -1,9 +1,10 @@
 #pragma once
 // The way out of a jam, the last stage of the period controller (control/period_controller.hpp)
 // under the deadlock-aware objective. Where nothing is stuck, the optimisation's plan is
-// executed as it is. When some AGV with a task has not moved for `rescue_after` periods, the
-// period is planned step by step by PIBT (control/pibt.hpp; Okumura et al., AIJ 2022) over the
-// whole fleet, with
+// executed as it is. When some AGV with a task has not moved for `rescue_after` periods, or has
+// not come closer to its goal for `rescue_no_progress` (it moves, but back and forth or round in
+// circles: a livelock; control/progress_watch.hpp), the period is planned step by step by PIBT
+// (control/pibt.hpp; Okumura et al., AIJ 2022) over the whole fleet, with
 //   - the stuck AGVs (and, for `rescue_hold` periods after, the AGVs that were stuck) first in
 //     priority, above everybody else, in an order drawn afresh every period, so each step the
 //     first of them takes its best move and pushes whoever stands in the way (priority
@@ -41,7 +42,7 @@ class JamRescue {
   const DistanceTable* distances_ = nullptr;
   bool leader_search_ = true;
   int leader_ = -1, leader_goal_ = -1;  // the AGV that led the last rescued step, and its goal then
-  int after_ = 0, hold_ = 0;
+  int after_ = 0, hold_ = 0, no_progress_ = 0;
   std::uint64_t seed_ = 0;
   std::vector<int> held_until_;  // last period AGV i is led as stuck, or -1
 };

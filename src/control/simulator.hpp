@@ -83,6 +83,9 @@ struct SimulationResult {
   int limit_hits = 0;        // periods where the solver stopped on a time limit
   double worst_gap = 0;      // the largest relative optimality gap left by such a stop
   int max_stall_periods = 0;
+  // The longest an AGV with a task went without coming closer to its goal (it may have moved:
+  // a livelock; control/progress_watch.hpp). Not counted while it is broken down.
+  int max_no_progress_periods = 0;
   int deadlocks_detected = 0;
   int deadlocks_resolved = 0;
   int oldest_open_deadlock = 0;  // periods the oldest deadlock still open at the end has lasted (0: none)

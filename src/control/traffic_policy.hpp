@@ -40,6 +40,9 @@ struct TrafficPolicyOptions {
   // leads it (0 = off), and for how many periods after that it stays led.
   int rescue_after = 3;
   int rescue_hold = 3;
+  // Periods an AGV with a task may go without coming closer to its goal, moving or not, before
+  // PIBT leads it (control/progress_watch.hpp; 0 = off): the way out of a livelock.
+  int rescue_no_progress = 20;
   // PIBT's plan for the period as one more candidate route per AGV (control/pibt_suggestion.hpp).
   bool pibt_candidates = true;
   // Faults: keep AGVs out of the nodes a broken-down AGV or a blocked resource cuts off from the

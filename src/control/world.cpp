@@ -18,7 +18,7 @@ World::World(const Plant& plant, const DistanceTable& distances, const Simulatio
       faults_(config.faults, plant, config.agvs, derive_seed(config.seed, seed_stream::faults), 1.0 / config.speed_mps) {
   reserve_next_tasks_ = reserve_next_tasks;
   if (config.dispatch == TaskDispatch::assignment) pool_.emplace(tasks_, config.dispatch_lookahead);
-  for (int start : choose_start_nodes(plant, config)) fleet_.push_back({start, std::nullopt, false, 0, {}, -1, 0, std::nullopt});
+  for (int start : choose_start_nodes(plant, config)) fleet_.push_back({start, std::nullopt, false, 0, {}, -1, 0, std::nullopt, 0, {}});
   result_.positions.push_back(numbers_now());
   arrive(0);
   if (config.faults.latency_steps > 0) history_.push_back(status(0));
@@ -33,6 +33,7 @@ std::vector<AgvStatus> World::status(int time) const {
     s.goal = goal_of(agv);
     s.loaded = agv.loaded;
     s.stall_periods = agv.stall_periods;
+    s.no_progress_periods = agv.progress.periods();
     s.broken_steps = faults_.broken_steps(static_cast<int>(i), time + 1);
     if (agv.task && !agv.loaded) s.next_goal = plant_.index_of(agv.task->dropoff);
     if (agv.task && agv.loaded && agv.reserved) s.after_dropoff = plant_.index_of(agv.reserved->pickup);
@@ -157,6 +158,11 @@ void World::end_period(int period, const std::vector<int>& goals) {
     fleet_[i].stall_periods = had_task && !moved_[i] ? fleet_[i].stall_periods + 1 : 0;
     result_.max_stall_periods = std::max(result_.max_stall_periods, fleet_[i].stall_periods);
     stalls[i] = fleet_[i].stall_periods;
+    // A broken-down AGV is not counted as failing to progress while it stands (its stall is).
+    const int goal = goal_of(fleet_[i]);
+    if (faults_.broken(i, now_) || faults_.broken(i, now_ - config_.candidates.horizon + 1)) continue;
+    const int progress = fleet_[i].progress.update(goal, goal < 0 ? 0 : distances_.distance(fleet_[i].node, goal));
+    result_.max_no_progress_periods = std::max(result_.max_no_progress_periods, progress);
   }
   const FleetSnapshot now = snapshot(period + 1, now_);
   std::vector<int> goals_now(size());
@@ -262,7 +268,7 @@ std::vector<bool> World::fault_bound(const FleetSnapshot& now, const std::vector
 }
 
 void World::end_measurement() {
-  measured_ = Measured{result_.completed_tasks, result_.max_stall_periods, moved_steps_};
+  measured_ = Measured{result_.completed_tasks, result_.max_stall_periods, result_.max_no_progress_periods, moved_steps_};
   deadlocks_.close_measurement();
 }
 
@@ -270,6 +276,7 @@ void World::finish() {
   if (measured_) {
     result_.completed_tasks = measured_->completed_tasks;
     result_.max_stall_periods = measured_->max_stall_periods;
+    result_.max_no_progress_periods = measured_->max_no_progress_periods;
     moved_steps_ = measured_->moved_steps;
   }
   result_.deadlocks_detected = deadlocks_.detected();

@@ -10,6 +10,7 @@
 #include "control/controller.hpp"
 #include "control/deadlock.hpp"
 #include "control/faults.hpp"
+#include "control/progress_watch.hpp"
 #include "control/simulator.hpp"
 #include "control/task_assignment.hpp"
 #include "control/tasks.hpp"
@@ -64,6 +65,7 @@ class World {
     int unexplained_stall = 0;  // stalled periods no fault explains (FaultLog::max_stall_not_fault_bound)
     std::optional<Task> reserved;  // its next task, while it carries the load of this one
     int stall_not_next_to_fault = 0;  // FaultLog::max_stall_not_next_to_fault
+    ProgressWatch progress;  // periods since it last came closer to its goal
   };
   std::vector<bool> fault_bound(const FleetSnapshot& now, const std::vector<int>& waits_for) const;
   std::vector<bool> next_to_fault(const FleetSnapshot& now, const std::vector<int>& waits_for) const;
@@ -93,7 +95,7 @@ class World {
   std::vector<bool> moved_;
   long moved_steps_ = 0;
   struct Measured {
-    int completed_tasks, max_stall_periods;
+    int completed_tasks, max_stall_periods, max_no_progress_periods;
     long moved_steps;
   };
   std::optional<Measured> measured_;  // the counts at end_measurement()

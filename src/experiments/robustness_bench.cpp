@@ -61,7 +61,7 @@ struct RunRow {
 
 struct Tally {
   int runs = 0, stalled = 0, worst_stall = 0, unresolved_runs = 0, unresolved = 0, oldest_open = 0, collisions = 0, fallbacks = 0;
-  int vs_pibt = 0, at_least_pibt = 0, pibt_ok = 0, near_pibt_ok = 0;
+  int vs_pibt = 0, at_least_pibt = 0, pibt_ok = 0, near_pibt_ok = 0, worst_no_progress = 0;
   std::vector<double> ratios;
   long tasks = 0;
 };
@@ -167,6 +167,7 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
       t->tasks += r.completed_tasks;
       t->stalled += r.max_stall_periods > bound;
       t->worst_stall = std::max(t->worst_stall, r.max_stall_periods);
+      t->worst_no_progress = std::max(t->worst_no_progress, r.max_no_progress_periods);
       const int unresolved = r.deadlocks_detected - r.deadlocks_resolved;
       t->unresolved += unresolved;
       t->unresolved_runs += unresolved > 0;
@@ -183,14 +184,14 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
     }
   }
 
-  fmt::print(out, "| solver | runs | tasks | runs with a stall > {} | worst stall | deadlocks unresolved {} periods after the end (runs), oldest | "
+  fmt::print(out, "| solver | runs | tasks | runs with a stall > {} | worst stall | longest without progress | deadlocks unresolved {} periods after the end (runs), oldest | "
                   "tasks / PIBT p10 · median | runs ≥ PIBT | runs ≥ 95 % PIBT where PIBT did not jam | collisions | fallbacks |\n",
              bound, config.simulation.settle_periods);
-  fmt::print(out, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  fmt::print(out, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::string& name : solvers) {
     const Tally& t = tally[name];
-    fmt::print(out, "| {} | {} | {} | {} | {} | {} ({}), {} | {:.2f} · {:.2f} | {} | {} | {} | {} |\n", name, t.runs,
-               t.tasks, t.stalled, t.worst_stall, t.unresolved, t.unresolved_runs, t.oldest_open,
+    fmt::print(out, "| {} | {} | {} | {} | {} | {} | {} ({}), {} | {:.2f} · {:.2f} | {} | {} | {} | {} |\n", name, t.runs,
+               t.tasks, t.stalled, t.worst_stall, t.worst_no_progress, t.unresolved, t.unresolved_runs, t.oldest_open,
                t.ratios.empty() ? 0.0 : percentile(t.ratios, 0.1), t.ratios.empty() ? 0.0 : percentile(t.ratios, 0.5),
                share(t.at_least_pibt, t.vs_pibt), share(t.near_pibt_ok, t.pibt_ok), t.collisions, t.fallbacks);
   }
@@ -215,15 +216,15 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
   if (!config.runs_csv.empty()) {
     std::string csv = "plant,family,agvs,solver,completed_tasks,max_stall_periods,deadlocks_detected,"
                       "deadlocks_resolved,oldest_open_deadlock,collisions,fallbacks,pibt_tasks,pibt_max_stall,"
-                      "steps_per_shortest,pibt_steps_per_shortest\n";
+                      "steps_per_shortest,pibt_steps_per_shortest,max_no_progress_periods\n";
     for (const RunRow& row : rows) {
       const SimulationResult& r = row.result;
       const RunRow& reference = *pibt.at({row.plant, row.agvs});
       const SimulationResult& ref = reference.result;
-      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{:.4f},{:.4f}\n", row.plant, row.family, row.agvs,
+      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{}\n", row.plant, row.family, row.agvs,
                          row.solver, r.completed_tasks, r.max_stall_periods, r.deadlocks_detected, r.deadlocks_resolved,
                          r.oldest_open_deadlock, r.collisions, r.fallbacks, ref.completed_tasks, ref.max_stall_periods,
-                         row.detour, reference.detour);
+                         row.detour, reference.detour, r.max_no_progress_periods);
     }
     write_text_file_atomically(config.runs_csv, csv);
   }

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "control/fleet_snapshot.hpp"
+#include "control/progress_watch.hpp"
 #include "routing/candidates.hpp"
 #include "vda5050/topics.hpp"
 #include "vda5050/validator.hpp"
@@ -41,6 +42,7 @@ struct MasterControl::Agv {
   std::optional<Task> task;
   bool loaded = false, action_sent = false;
   int stall = 0, period_start_node = -1;
+  ProgressWatch progress;  // periods since it last came closer to its goal
   std::uint32_t out_ids[6] = {};
 };
 
@@ -443,6 +445,7 @@ void MasterControl::period(long now_ms) {
     st.next_goal = next_goal;
     st.loaded = a.loaded;
     st.stall_periods = a.stall;
+    st.no_progress_periods = fault ? a.progress.periods() : a.progress.update(goal, goal < 0 ? 0 : distances_.distance(a.node, goal));
     st.broken_steps = fault ? config_.fault_steps : 0;
     status.push_back(st);
   }

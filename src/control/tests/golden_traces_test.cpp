@@ -14,8 +14,10 @@
 // where exact and sa-onehot began to get timed routes by default (routing/wait_variants.hpp;
 // exact and sa-onehot, all three), and where period-based controllers began to plan every step
 // and loaded AGVs to reserve their next task only within reach of the drop-off, and a corridor
-// to get its flow only after four contests in a row (greedy, exact and sa-onehot, all three); a
-// change of any AGV's position, task or event in any step changes them. When a change of
+// to get its flow only after four contests in a row (greedy, exact and sa-onehot, all three), and
+// where the jam rescue began to lead AGVs that get no closer to their goals (greedy on the two
+// two-way plants, exact on the mixed one; greedy's livelock on the two-way warehouse, 81 tasks,
+// is gone); a change of any AGV's position, task or event in any step changes them. When a change of
 // behaviour is intended, rerun with AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and
 // say why in the commit.
 #include <cstdint>
@@ -81,12 +83,12 @@ INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
                              Golden{"default", "exact", 0x7d5a03eed5308cebull}  /* 326 tasks */,
                              Golden{"default", "sa-onehot", 0x53d0b12be8af6c0bull}  /* 314 tasks */,
                              Golden{"default", "pibt", 0x450141ea150cd9d4ull}  /* 311 tasks */,
-                             Golden{"warehouse-two-way", "greedy", 0xff13961ed1200c05ull}  /* 81 tasks */,
+                             Golden{"warehouse-two-way", "greedy", 0x6f24d88af1c3624eull}  /* 207 tasks */,
                              Golden{"warehouse-two-way", "exact", 0xe6f84bd90989a2c3ull}  /* 238 tasks */,
                              Golden{"warehouse-two-way", "sa-onehot", 0x976eb08deb0b457cull}  /* 221 tasks */,
                              Golden{"warehouse-two-way", "pibt", 0x051e6c7f5c5cc8b7ull}  /* 19 tasks */,
-                             Golden{"mixed", "greedy", 0x3af55ea85a4869b4ull}  /* 215 tasks */,
-                             Golden{"mixed", "exact", 0x0e03c8d8d89c6efbull}  /* 219 tasks */,
+                             Golden{"mixed", "greedy", 0x87e41d3556543e49ull}  /* 211 tasks */,
+                             Golden{"mixed", "exact", 0x1389fb14bcf0b94dull}  /* 234 tasks */,
                              Golden{"mixed", "sa-onehot", 0x764ce3c1c8a9bdffull}  /* 223 tasks */,
                              Golden{"mixed", "pibt", 0xe10543bd3f00f3a6ull}  /* 2 tasks */),
                          [](const auto& info) {

@@ -29,6 +29,14 @@ PlannedMoves waiting(const FleetSnapshot& fleet, int steps) {
   return moves;
 }
 
+// Greedy's runs with a part of the rescue (`on`) and without it (`off`).
+std::pair<SimulationResult, SimulationResult> greedy_with_and_without(const Plant& plant, const SimulationConfig& on,
+                                                                      const SimulationConfig& off) {
+  auto with = make_controller("greedy", {});
+  auto without = make_controller("greedy", {});
+  return {simulate(plant, *with, on), simulate(plant, *without, off)};
+}
+
 }  // namespace
 
 TEST(JamRescue, LeavesThePlanAloneWhileNothingIsStuck) {
@@ -93,10 +101,7 @@ TEST(JamRescue, KeepsAFishboneRunFromStalling) {
   config.traffic.pibt_candidates = false;  // the rescue alone
   SimulationConfig off = config;
   off.traffic.rescue_after = 0;
-  auto greedy_on = make_controller("greedy", {});
-  auto greedy_off = make_controller("greedy", {});
-  const SimulationResult with = simulate(plant, *greedy_on, config);
-  const SimulationResult without = simulate(plant, *greedy_off, off);
+  const auto [with, without] = greedy_with_and_without(plant, config, off);
   EXPECT_EQ(with.collisions, 0);
   // Not a proof of the 10-period bound (docs/deadlocks.md says where the argument ends), but
   // the jam is gone: without the rescue most AGVs stand for most of the run.
@@ -201,4 +206,49 @@ TEST(JamRescue, GoesOnPastTheDropOffToTheReservedPickUpAsTheRoutesDo) {
   PlannedMoves moves = waiting(fleet, 3);
   ASSERT_TRUE(rescue.apply(fleet, moves));
   EXPECT_EQ(moves.nodes[0], (std::vector<int>{plant.index_of(0), plant.index_of(1), plant.index_of(2)}));
+}
+
+TEST(JamRescue, LeadsAnAgvThatMovesButGetsNoCloser) {
+  // A at the west end has moved every period but come no closer to the east end for 8 periods
+  // (back and forth: a livelock). Its stall count is 0, so only the progress count says it is
+  // stuck; the rescue leads it east. With the progress count switched off, it does not.
+  const Plant plant = testkit::corridor_with_pocket();
+  const DistanceTable distances(plant);
+  for (int no_progress : {8, 0}) {
+    ControllerSetup setup = setup_for(1);
+    setup.traffic.rescue_no_progress = no_progress;
+    JamRescue rescue;
+    rescue.start(plant, distances, setup);
+    std::vector<AgvStatus> status(1);
+    status[0].node = plant.index_of(0);
+    status[0].goal = plant.index_of(8);
+    status[0].no_progress_periods = 8;
+    const FleetSnapshot fleet(plant, distances, 9, 27, status);
+    PlannedMoves moves = waiting(fleet, 3);
+    if (no_progress > 0) {
+      ASSERT_TRUE(rescue.apply(fleet, moves));
+      EXPECT_EQ(moves.nodes[0], (std::vector<int>{plant.index_of(1), plant.index_of(2), plant.index_of(3)}));
+    } else {
+      EXPECT_FALSE(rescue.apply(fleet, moves));
+    }
+  }
+}
+
+TEST(JamRescue, GetsALivelockedRunGoing) {
+  // Found on the repo's two-way warehouse: with greedy, two AGVs go back and forth between three
+  // nodes for the whole run while the others circle the ring; every AGV moves, so no stall count
+  // grows and no deadlock is seen. The progress count sees it, and the rescue ends it.
+  const Plant plant = Plant::load(std::string(AGVROUTE_SOURCE_DIR) + "/plants/warehouse-two-way.json");
+  SimulationConfig config;
+  config.agvs = 20;
+  config.iterations = 200;
+  config.seed = 3;
+  SimulationConfig off = config;
+  off.traffic.rescue_no_progress = 0;
+  const auto [with, without] = greedy_with_and_without(plant, config, off);
+  EXPECT_GT(without.max_no_progress_periods, 100);
+  EXPECT_LE(without.max_stall_periods, 10);  // what the stall count alone sees
+  EXPECT_LE(with.max_no_progress_periods, 40);
+  EXPECT_GT(with.completed_tasks, 2 * without.completed_tasks);
+  EXPECT_EQ(with.collisions, 0);
 }

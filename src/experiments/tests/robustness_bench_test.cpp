@@ -65,7 +65,7 @@ TEST_F(RobustnessBenchRuns, TheRunsFileGivesStepsPerShortestStepBesidePibts) {
   std::istringstream csv(testkit::slurp(config.runs_csv));
   std::string line;
   std::getline(csv, line);
-  EXPECT_NE(line.find(",steps_per_shortest,pibt_steps_per_shortest"), std::string::npos) << line;
+  EXPECT_NE(line.find(",steps_per_shortest,pibt_steps_per_shortest,max_no_progress_periods"), std::string::npos) << line;
   std::map<std::string, double> pibt;  // plant -> PIBT's own figure
   std::vector<std::pair<std::string, double>> greedy_pibt;
   int rows = 0;
@@ -73,8 +73,9 @@ TEST_F(RobustnessBenchRuns, TheRunsFileGivesStepsPerShortestStepBesidePibts) {
     std::vector<std::string> cells;
     for (std::stringstream s(line); std::getline(s, cells.emplace_back(), ',');) {}
     cells.pop_back();
-    ASSERT_EQ(cells.size(), 15u) << line;
+    ASSERT_EQ(cells.size(), 16u) << line;
     const double own = std::stod(cells[13]), reference = std::stod(cells[14]);
+    EXPECT_GE(std::stoi(cells[15]), 0) << line;  // the longest an AGV got no closer to its goal
     EXPECT_GE(own, 1.0) << line;
     EXPECT_GE(reference, 1.0) << line;
     if (cells[3] == "pibt") {
