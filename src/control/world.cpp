@@ -18,7 +18,8 @@ World::World(const Plant& plant, const DistanceTable& distances, const Simulatio
       faults_(config.faults, plant, config.agvs, derive_seed(config.seed, seed_stream::faults), 1.0 / config.speed_mps) {
   reserve_next_tasks_ = reserve_next_tasks;
   if (config.dispatch == TaskDispatch::assignment) pool_.emplace(tasks_, config.dispatch_lookahead);
-  for (int start : choose_start_nodes(plant, config)) fleet_.push_back({start, std::nullopt, false, 0, {}, -1, 0, std::nullopt, 0, {}});
+  for (int start : choose_start_nodes(plant, config))
+    fleet_.push_back({start, std::nullopt, false, 0, {}, -1, 0, std::nullopt, 0, {}});
   result_.positions.push_back(numbers_now());
   arrive(0);
   if (config.faults.latency_steps > 0) history_.push_back(status(0));
@@ -268,7 +269,8 @@ std::vector<bool> World::fault_bound(const FleetSnapshot& now, const std::vector
 }
 
 void World::end_measurement() {
-  measured_ = Measured{result_.completed_tasks, result_.max_stall_periods, result_.max_no_progress_periods, moved_steps_};
+  measured_ =
+      Measured{result_.completed_tasks, result_.max_stall_periods, result_.max_no_progress_periods, moved_steps_};
   deadlocks_.close_measurement();
 }
 
