@@ -6,6 +6,8 @@
 // that has not progressed for TrafficPolicyOptions::rescue_no_progress periods, as it leads one
 // that has stood for rescue_after. The measure of progress is PIBT's (Okumura et al., AIJ 2022):
 // the distance to the goal, here its best value since the goal was set.
+#include "plant/plant.hpp"
+
 namespace agvroute {
 
 class ProgressWatch {
@@ -28,6 +30,10 @@ class ProgressWatch {
       ++periods_;
     }
     return periods_;
+  }
+  // The same, for an AGV on `node` (node indices).
+  int update(const DistanceTable& distances, int node, int goal) {
+    return update(goal, goal < 0 ? 0 : distances.distance(node, goal));
   }
   int periods() const { return periods_; }
 

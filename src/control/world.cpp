@@ -160,9 +160,8 @@ void World::end_period(int period, const std::vector<int>& goals) {
     result_.max_stall_periods = std::max(result_.max_stall_periods, fleet_[i].stall_periods);
     stalls[i] = fleet_[i].stall_periods;
     // A broken-down AGV is not counted as failing to progress while it stands (its stall is).
-    const int goal = goal_of(fleet_[i]);
-    if (faults_.broken(i, now_) || faults_.broken(i, now_ - config_.candidates.horizon + 1)) continue;
-    const int progress = fleet_[i].progress.update(goal, goal < 0 ? 0 : distances_.distance(fleet_[i].node, goal));
+    if (broken_in_last_period(i)) continue;
+    const int progress = fleet_[i].progress.update(distances_, fleet_[i].node, goal_of(fleet_[i]));
     result_.max_no_progress_periods = std::max(result_.max_no_progress_periods, progress);
   }
   const FleetSnapshot now = snapshot(period + 1, now_);
@@ -186,6 +185,11 @@ void World::end_period(int period, const std::vector<int>& goals) {
   if (!involved.empty()) result_.deadlock_periods.push_back({period, std::move(involved)});
 }
 
+// Broken down at some step of the period that has just ended.
+bool World::broken_in_last_period(int agv) const {
+  return faults_.broken(agv, now_) || faults_.broken(agv, now_ - config_.candidates.horizon + 1);
+}
+
 // Broken down (in the last period), or waiting right behind a broken-down AGV or a blocked node:
 // its preferred next node is one of those (the earlier, looser measure).
 std::vector<bool> World::next_to_fault(const FleetSnapshot& now, const std::vector<int>& waits_for) const {
@@ -193,12 +197,11 @@ std::vector<bool> World::next_to_fault(const FleetSnapshot& now, const std::vect
   std::vector<bool> blocked_node(plant_.num_nodes(), false);
   for (const BlockedResource& b : now.blocked())
     if (b.node >= 0) blocked_node[b.node] = true;
-  const int horizon = config_.candidates.horizon;
-  auto broken = [&](int k) { return faults_.broken_steps(k, now_) > 0 || faults_.broken(k, now_ - horizon + 1); };
   std::vector<bool> bound(n, false);
   for (int i = 0; i < n; ++i) {
     const int next = now.preferred_next(i);
-    bound[i] = broken(i) || (next >= 0 && blocked_node[next]) || (waits_for[i] >= 0 && broken(waits_for[i]));
+    bound[i] = broken_in_last_period(i) || (next >= 0 && blocked_node[next]) ||
+               (waits_for[i] >= 0 && broken_in_last_period(waits_for[i]));
   }
   return bound;
 }
@@ -216,11 +219,9 @@ std::vector<bool> World::fault_bound(const FleetSnapshot& now, const std::vector
     if (b.node >= 0) obstacle[b.node] = true;
     if (b.segment >= 0) segment_shut[b.segment] = true;
   }
-  const int horizon = config_.candidates.horizon;
-  auto broken = [&](int k) { return faults_.broken_steps(k, now_) > 0 || faults_.broken(k, now_ - horizon + 1); };
   std::vector<bool> bound(n, false);
   for (int i = 0; i < n; ++i)
-    if (broken(i)) bound[i] = obstacle[fleet_[i].node] = true;
+    if (broken_in_last_period(i)) bound[i] = obstacle[fleet_[i].node] = true;
   // Cut off: the goal is out of reach without passing an obstacle, or it lies in a trap
   // (control/fault_traps.hpp: reaching it means staying there until the obstacle clears).
   const FaultTraps traps = fault_traps(now);

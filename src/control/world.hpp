@@ -67,6 +67,7 @@ class World {
     int stall_not_next_to_fault = 0;  // FaultLog::max_stall_not_next_to_fault
     ProgressWatch progress;  // periods since it last came closer to its goal
   };
+  bool broken_in_last_period(int agv) const;
   std::vector<bool> fault_bound(const FleetSnapshot& now, const std::vector<int>& waits_for) const;
   std::vector<bool> next_to_fault(const FleetSnapshot& now, const std::vector<int>& waits_for) const;
   std::vector<AgvStatus> status(int time) const;

@@ -445,8 +445,7 @@ void MasterControl::period(long now_ms) {
     st.next_goal = next_goal;
     st.loaded = a.loaded;
     st.stall_periods = a.stall;
-    st.no_progress_periods =
-        fault ? a.progress.periods() : a.progress.update(goal, goal < 0 ? 0 : distances_.distance(a.node, goal));
+    st.no_progress_periods = fault ? a.progress.periods() : a.progress.update(distances_, a.node, goal);
     st.broken_steps = fault ? config_.fault_steps : 0;
     status.push_back(st);
   }
