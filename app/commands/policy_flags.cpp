@@ -84,6 +84,10 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
   cmd.add_option("--pibt-candidates", config.traffic.pibt_candidates,
                  "deadlock-aware: PIBT's plan for the period as one more candidate route per AGV")
       ->capture_default_str();
+  cmd.add_option("--pibt-tie-cost", config.candidates.suggestion_tie_cost,
+                 "deadlock-aware, with --pibt-candidates: what every route but PIBT's costs more, so that ties "
+                 "between plans go to PIBT's (0: off)")
+      ->capture_default_str()->check(finite_number(0, 1e6));
   add_choice_option(cmd, "--parking", config.traffic.parking,
                     {{"marked", ParkingMode::marked}, {"auto", ParkingMode::automatic}, {"off", ParkingMode::off}},
                     "deadlock-aware: idle AGVs go to parking places: marked (the plant's \"parking\" nodes), "

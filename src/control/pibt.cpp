@@ -96,10 +96,7 @@ std::vector<int> PibtController::step(const std::vector<int>& at, const std::vec
   at_ = &at;
   goals_ = &goals;
   hints_ = hints;
-  for (int i = 0; i < n; ++i) {
-    if (goals[i] != last_goal_[i]) elapsed_[i] = 0;
-    last_goal_[i] = goals[i];
-  }
+  observe_goals(goals);
   next_.assign(n, -1);
   standing_now_.assign(plant_->num_nodes(), -1);
   taken_next_.assign(plant_->num_nodes(), -1);
@@ -125,6 +122,19 @@ std::vector<int> PibtController::step(const std::vector<int>& at, const std::vec
     if (next_[i] < 0) plan_agent(i, -1);
   for (int i = 0; i < n; ++i) ++elapsed_[i];
   return next_;
+}
+
+void PibtController::observe_goals(const std::vector<int>& goals) {
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    if (goals[i] != last_goal_[i]) elapsed_[i] = 0;
+    last_goal_[i] = goals[i];
+  }
+}
+
+void PibtController::skip_step(const std::vector<int>& goals) {
+  observe_goals(goals);
+  ++steps_;
+  for (long& e : elapsed_) ++e;
 }
 
 bool PibtController::plan_agent(int agent, int pusher) {

@@ -49,9 +49,13 @@ class PibtController final : public Controller {
   // Takes the snapshot's broken-down AGVs and blocked resources into the following steps
   // (plan() does it itself; a caller of step() calls it first).
   void observe_faults(const FleetSnapshot& fleet);
+  // A step planned elsewhere: the priorities and the step count move on as step() moves them
+  // (goals: as step() takes them), so that later steps break ties as PIBT's own run would.
+  void skip_step(const std::vector<int>& goals);
 
  private:
   bool plan_agent(int agent, int pusher);
+  void observe_goals(const std::vector<int>& goals);
 
   const Plant* plant_ = nullptr;
   const DistanceTable* distances_ = nullptr;

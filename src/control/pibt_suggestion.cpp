@@ -4,6 +4,8 @@ namespace agvroute {
 
 void PibtSuggestion::start(const Plant& plant, const DistanceTable& distances, const ControllerSetup& setup) {
   pibt_.start(plant, distances, setup);
+  time_ = 0;
+  goals_.clear();
 }
 
 std::vector<std::vector<int>> PibtSuggestion::paths(const FleetSnapshot& fleet, int steps) {
@@ -17,9 +19,14 @@ std::vector<std::vector<int>> PibtSuggestion::paths(const FleetSnapshot& fleet, 
     after_goal[i] = fleet.agv(i).next_goal >= 0 ? fleet.agv(i).next_goal : fleet.agv(i).after_dropoff;
     paths[i].push_back(at[i]);
   }
-  pibt_.observe_faults(fleet);
+  // PIBT's own run would have planned every step since the last snapshot: its priorities and
+  // tie-breaks move on by those steps (with the goals seen then), the look-ahead runs on a copy.
+  for (; time_ < fleet.time(); ++time_) pibt_.skip_step(goals_.empty() ? goals : goals_);
+  goals_ = goals;
+  PibtController ahead = pibt_;
+  ahead.observe_faults(fleet);
   for (int k = 0; k < steps; ++k) {
-    const std::vector<int> next = pibt_.step(at, goals);
+    const std::vector<int> next = ahead.step(at, goals);
     for (int i = 0; i < n; ++i) {
       at[i] = next[i];
       if (!arrived[i]) paths[i].push_back(at[i]);

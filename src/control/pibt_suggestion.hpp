@@ -4,7 +4,9 @@
 // control/pibt.hpp) plans the period step by step from the snapshot; each AGV's path, going
 // on past a pick-up, and past the drop-off to the reserved next pick-up where the routes go
 // there too (AgvStatus::after_dropoff), cut where it reaches the last of them, joins its
-// candidates. Where the restrictions leave PIBT's paths
+// candidates. The paths are those PIBT's own run would take from the snapshot: its priorities
+// (steps since each goal changed) and its per-step tie-breaks follow the fleet's clock, not the
+// look-ahead, which runs on a copy. Where the restrictions leave PIBT's paths
 // whole, PIBT's joint plan is a feasible assignment of the period's problem, so an exact
 // solver's plan is never worse than PIBT's by the period's objective.
 #include <vector>
@@ -22,7 +24,9 @@ class PibtSuggestion {
   std::vector<std::vector<int>> paths(const FleetSnapshot& fleet, int steps);
 
  private:
-  PibtController pibt_;
+  PibtController pibt_;  // PIBT's state at step time_ (the snapshot's, once paths() ran)
+  int time_ = 0;
+  std::vector<int> goals_;  // the goals at the last snapshot
 };
 
 }  // namespace agvroute

@@ -216,6 +216,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
       {"rescue_hold", t.rescue_hold},
       {"rescue_no_progress", t.rescue_no_progress},
       {"pibt_candidates", t.pibt_candidates},
+      {"pibt_tie_cost", c.suggestion_tie_cost},
       {"fault_traps", t.fault_traps},
       {"parking", t.parking == ParkingMode::off ? "off" : t.parking == ParkingMode::marked ? "marked" : "auto"},
       {"deadlock_wait", r.config.deadlock_wait},

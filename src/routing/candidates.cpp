@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <thread>
 
@@ -218,12 +219,18 @@ class PrefixSet {
             bool restricted, bool aware, int horizon, int max_waits)
       : plant_(plant), closed_(closed), no_stop_(no_stop), restricted_(restricted), aware_(aware),
         horizon_(horizon), max_waits_(max_waits), prefixes_{{agv.node}} {}
-  void add(std::vector<int> path) {
+  // `suggested`: the path another planner suggests; suggested() is then the route it became.
+  void add(std::vector<int> path, bool suggested = false) {
     for (std::size_t s = 0; restricted_ && s + 1 < path.size(); ++s)
       if (path[s] != path[s + 1] && closed_.extra(plant_.arc_between(path[s], path[s + 1])) > 0) {
         path.resize(s + 1);
         break;
       }
+    if (suggested) {
+      std::vector<int> route = path;
+      while (route.size() >= 2 && route.back() == route[route.size() - 2]) route.pop_back();
+      if (route.size() == 1 || !(aware_ && contains(no_stop_, route.back()))) suggested_ = std::move(route);
+    }
     for (std::size_t len = 2; len <= path.size(); ++len) {
       if (path[len - 1] == path[len - 2]) continue;  // ends waiting: the shorter prefix holds its end
       if (aware_ && contains(no_stop_, path[len - 1])) continue;
@@ -245,6 +252,7 @@ class PrefixSet {
     timed_.clear();
     return prefixes_;
   }
+  const std::optional<std::vector<int>>& suggested() const { return suggested_; }
 
  private:
   static void add_unique(std::vector<std::vector<int>>& list, std::vector<int> path) {
@@ -257,6 +265,7 @@ class PrefixSet {
   bool restricted_, aware_;
   int horizon_, max_waits_;
   std::vector<std::vector<int>> prefixes_, timed_;
+  std::optional<std::vector<int>> suggested_;
 };
 
 // Route 1 is a shortest path to the goal; each further one a shortest path after the first H
@@ -321,7 +330,8 @@ void add_goal_routes(const Plant& plant, const DistanceTable& distances, const A
 std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable& distances, const AgvPlanState& agv,
                                          const CandidateOptions& options, const ArcSurcharges& surcharge,
                                          WeightedRow* row, LocalDistances* local, const std::vector<int>& no_stop,
-                                         bool restricted, bool aware, std::vector<std::vector<int>>& prefixes) {
+                                         bool restricted, bool aware, std::vector<std::vector<int>>& prefixes,
+                                         const std::optional<std::vector<int>>& suggested) {
   std::vector<long> constrained;  // d* at each prefix's end with the closed arcs priced in
   if (restricted && agv.goal >= 0) {
     std::vector<int> ends;
@@ -358,6 +368,7 @@ std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable
     const bool ends_on_keep_clear = contains(r.keep_clear, prefix.back());
     double cost = agv.goal < 0 ? (aware ? options.idle_move_cost : 0.0) * length : weight * remaining(prefix);
     cost += options.wait_cost * waits;
+    if (suggested && prefix != *suggested) cost += options.suggestion_tie_cost;
     group.push_back(make_route(plant, std::move(prefix), options.horizon, cost));
     // Giving way: ending on the path to keep clear costs extra, so the AGV clears it even
     // where its d* cannot tell a siding from waiting (both wait for the same block).
@@ -444,7 +455,7 @@ std::vector<CandidateRoute> agv_group(const Plant& plant, const DistanceTable& d
   std::vector<CandidateRoute> group;
   if (aware && r.immobile) {  // broken down: it stays where it is
     group = priced_group(plant, distances, agv, options, surcharge, surcharge_row, local, no_stop, restricted, aware,
-                         routes.prefixes());
+                         routes.prefixes(), std::nullopt);
   } else {
     add_goal_routes(plant, distances, agv, options, scratch.route_closed, aware, route_row, &scratch.to_goal,
                     &scratch.to_onward, extra, routes);
@@ -457,12 +468,14 @@ std::vector<CandidateRoute> agv_group(const Plant& plant, const DistanceTable& d
       if (static_cast<int>(siding.size()) > options.horizon + 1) siding.resize(options.horizon + 1);
       if (siding.size() >= 2) routes.add(siding);
     }
-    if (agv.suggested.size() >= 2) routes.add(agv.suggested);
+    if (agv.suggested.size() >= 2) routes.add(agv.suggested, true);
     const bool needs_a_way_out = agv.goal >= 0 ? agv.blocked || agv.stall_periods > 0 : agv.in_the_way;
     if (near_two_way && options.evasion_routes && needs_a_way_out)
       for (const auto& path : evasion_paths(plant, distances, agv, occupied, options.horizon)) routes.add(path);
+    // Ties go to PIBT's path only on one-way roads, where nobody meets head-on: near two-way
+    // roads the traffic policies' choices stand (docs/deadlocks.md, "Ties go to PIBT").
     group = priced_group(plant, distances, agv, options, surcharge, surcharge_row, local, no_stop, restricted, aware,
-                         routes.prefixes());
+                         routes.prefixes(), aware && !near_two_way ? routes.suggested() : std::nullopt);
   }
   closed.clear();
   surcharge.clear();

@@ -106,6 +106,13 @@ struct CandidateOptions {
   // reads it as 0.
   int max_waits = -1;
   double wait_cost = 0.001;
+  // Deadlock-aware: every route of an AGV with a suggested path (PIBT's, AgvPlanState::suggested)
+  // other than that path costs this much more, so that among plans the objective cannot tell
+  // apart every solver takes PIBT's (0: ties go wherever the solver happens to land). Only on
+  // one-way roads (more than H arcs from a two-way road): near two-way roads the traffic
+  // policies' choices stand. A tenth of wait_cost: it outweighs a real difference only where
+  // more than ten AGVs of one conflict component would leave PIBT's paths for it.
+  double suggestion_tie_cost = 1e-4;
   RouteSearch route_search = RouteSearch::full;
   // RouteSearch::windowed: closed arcs are priced within this many arcs of the AGV
   // (routing/local_distances.hpp); at least the horizon. Chosen by measurement (docs/bench/

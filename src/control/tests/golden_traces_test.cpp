@@ -17,7 +17,9 @@
 // to get its flow only after four contests in a row (greedy, exact and sa-onehot, all three), and
 // where the jam rescue began to lead AGVs that get no closer to their goals (greedy on the two
 // two-way plants, exact on the mixed one; greedy's livelock on the two-way warehouse, 81 tasks,
-// is gone); a change of any AGV's position, task or event in any step changes them. When a change of
+// is gone), and where PIBT's suggested paths began to follow the fleet's clock and ties to go to
+// them on one-way roads (greedy, exact and sa-onehot, all three); a change of any AGV's position,
+// task or event in any step changes them. When a change of
 // behaviour is intended, rerun with AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and
 // say why in the commit.
 #include <cstdint>
@@ -79,17 +81,17 @@ TEST_P(GoldenTraces, StepForStepAsRecorded) {
 
 INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
                          ::testing::Values(
-                             Golden{"default", "greedy", 0x4e4a161b1f886de1ull}  /* 315 tasks */,
-                             Golden{"default", "exact", 0x7d5a03eed5308cebull}  /* 326 tasks */,
-                             Golden{"default", "sa-onehot", 0x53d0b12be8af6c0bull}  /* 314 tasks */,
+                             Golden{"default", "greedy", 0x06e4c589fd7cfe0bull}  /* 325 tasks */,
+                             Golden{"default", "exact", 0xabb5552e637661f7ull}  /* 317 tasks */,
+                             Golden{"default", "sa-onehot", 0x893143692c24c8b6ull}  /* 319 tasks */,
                              Golden{"default", "pibt", 0x450141ea150cd9d4ull}  /* 311 tasks */,
-                             Golden{"warehouse-two-way", "greedy", 0x6f24d88af1c3624eull}  /* 207 tasks */,
-                             Golden{"warehouse-two-way", "exact", 0xe6f84bd90989a2c3ull}  /* 238 tasks */,
-                             Golden{"warehouse-two-way", "sa-onehot", 0x976eb08deb0b457cull}  /* 221 tasks */,
+                             Golden{"warehouse-two-way", "greedy", 0x11a57e9ff15b179aull}  /* 205 tasks */,
+                             Golden{"warehouse-two-way", "exact", 0x0eb7862d576d6c27ull}  /* 225 tasks */,
+                             Golden{"warehouse-two-way", "sa-onehot", 0xc1fa52648474ef49ull}  /* 228 tasks */,
                              Golden{"warehouse-two-way", "pibt", 0x051e6c7f5c5cc8b7ull}  /* 19 tasks */,
-                             Golden{"mixed", "greedy", 0x87e41d3556543e49ull}  /* 211 tasks */,
-                             Golden{"mixed", "exact", 0x1389fb14bcf0b94dull}  /* 234 tasks */,
-                             Golden{"mixed", "sa-onehot", 0x764ce3c1c8a9bdffull}  /* 223 tasks */,
+                             Golden{"mixed", "greedy", 0xa614163843b143f7ull}  /* 213 tasks */,
+                             Golden{"mixed", "exact", 0x8accf3160f753f52ull}  /* 225 tasks */,
+                             Golden{"mixed", "sa-onehot", 0xf03199a7fd0ded36ull}  /* 231 tasks */,
                              Golden{"mixed", "pibt", 0xe10543bd3f00f3a6ull}  /* 2 tasks */),
                          [](const auto& info) {
                            std::string name = std::string(info.param.plant) + "_" + info.param.solver;

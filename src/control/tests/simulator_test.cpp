@@ -144,6 +144,7 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   config.candidates.route_search = RouteSearch::windowed;
   config.candidates.window_radius = 5;
   config.candidates.max_waits = 2;
+  config.candidates.suggestion_tie_cost = 0.25;
   config.dispatch = TaskDispatch::assignment;
   const auto summary = nlohmann::json::parse(summary_json(simulate(plant, *controller, config)).dump());
   const auto& settings = summary.at("settings");
@@ -152,6 +153,7 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   EXPECT_EQ(settings.at("corridor_flow_memory"), 9);
   EXPECT_EQ(settings.at("corridor_flow_contests"), 5);
   EXPECT_EQ(settings.at("pibt_candidates"), false);
+  EXPECT_EQ(settings.at("pibt_tie_cost"), 0.25);
   EXPECT_EQ(settings.at("traffic_blocks"), true);
   EXPECT_EQ(settings.at("rescue_after"), 7);
   EXPECT_EQ(settings.at("onward_past_dropoff"), false);

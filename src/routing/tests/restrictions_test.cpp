@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "routing/candidates.hpp"
 #include "testing/small_plants.hpp"
@@ -206,6 +207,47 @@ TEST(SuggestedPath, IsOfferedWithItsWaits) {
   EXPECT_TRUE(std::binary_search(route->claims.begin(), route->claims.end(), claim_key(node_resource(plant.index_of(9)), 2, h)));
   EXPECT_EQ(route->claims.size(), 4u);  // node 4; node 9 and the segment 4-9; node 9
   EXPECT_EQ(route->cost, distances.distance(plant.index_of(9), plant.index_of(8)));
+}
+
+// With a tie cost every route but the suggested one costs that much more, so that plans the
+// objective cannot tell apart go to the suggestion's; the suggestion is recognised in the form
+// it takes among the routes (its trailing waits dropped). Only on one-way roads: within H arcs
+// of a two-way road nothing changes. (A tie cost that is not added, a suggestion that is not
+// recognised, or one favoured near two-way roads fails this test.)
+TEST(SuggestedPath, TieCostMakesEveryOtherRouteDearerOnOneWayRoads) {
+  // A one-way ring 0 -> 1 -> ... -> 7 -> 0 with a one-way chord 1 -> 5.
+  nlohmann::json doc = {{"name", "ring"}, {"nodes", nlohmann::json::array()}, {"edges", nlohmann::json::array()}};
+  for (int i = 0; i < 8; ++i) doc["nodes"].push_back({{"id", i}, {"x", i}, {"y", 0}, {"station", i == 3 || i == 6}});
+  for (int i = 0; i < 8; ++i) doc["edges"].push_back({{"from", i}, {"to", (i + 1) % 8}});
+  doc["edges"].push_back({{"from", 1}, {"to", 5}});
+  const Plant ring = Plant::from_json(doc, "ring");
+  const DistanceTable ring_distances(ring);
+  AgvPlanState agv = at(ring, 0, 6);
+  agv.suggested = {ring.index_of(0), ring.index_of(0), ring.index_of(1), ring.index_of(1)};
+  CandidateOptions options;
+  options.suggestion_tie_cost = 0;
+  const RoutingProblem plain = build_problem(ring, ring_distances, {agv}, options);
+  options.suggestion_tie_cost = 0.01;
+  const RoutingProblem tied = build_problem(ring, ring_distances, {agv}, options);
+  ASSERT_EQ(plain.routes[0].size(), tied.routes[0].size());
+  ASSERT_GE(tied.routes[0].size(), 3u);
+  const CandidateRoute* suggestion = route_to(tied.routes[0], {0, 0, 1});
+  ASSERT_NE(suggestion, nullptr);
+  for (std::size_t k = 0; k < tied.routes[0].size(); ++k) {
+    const CandidateRoute& route = tied.routes[0][k];
+    ASSERT_EQ(route.nodes, plain.routes[0][k].nodes);
+    EXPECT_NEAR(route.cost, plain.routes[0][k].cost + (&route == suggestion ? 0 : 0.01), 1e-12) << k;
+  }
+  // On the two-way corridor the same rule would override the traffic policies: no change.
+  const Plant corridor = testkit::corridor_with_pocket();
+  const DistanceTable distances(corridor);
+  AgvPlanState two_way = at(corridor, 4, 8);
+  two_way.suggested = {corridor.index_of(4), corridor.index_of(4), corridor.index_of(9)};
+  const RoutingProblem near = build_problem(corridor, distances, {two_way}, options);
+  options.suggestion_tie_cost = 0;
+  const RoutingProblem near_plain = build_problem(corridor, distances, {two_way}, options);
+  ASSERT_EQ(near.routes[0].size(), near_plain.routes[0].size());
+  for (std::size_t k = 0; k < near.routes[0].size(); ++k) EXPECT_EQ(near.routes[0][k].cost, near_plain.routes[0][k].cost);
 }
 
 }  // namespace
