@@ -1,5 +1,6 @@
 // `agvroute bench robustness`: every solver over generated plants of every family, the repo's
 // plants and imported maps, against PIBT (experiments/benchmarks.hpp).
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "commands/flag_checks.hpp"
 #include "experiments/benchmarks.hpp"
 #include "io/plant_formats.hpp"
+#include "plant/generate.hpp"
 #include "util/errors.hpp"
 #include "util/files.hpp"
 
@@ -22,6 +24,7 @@ struct RobustnessFlags {
   int seeds = 3;
   bool quick = false;
   std::vector<std::string> maps, formats;
+  std::vector<std::string> families;  // empty: every generated family and the repo's plants
 };
 
 void run_robustness(RobustnessFlags flags) {
@@ -34,6 +37,11 @@ void run_robustness(RobustnessFlags flags) {
   if (!config.runs_csv.empty() && std::filesystem::is_directory(config.runs_csv))
     fail_input(config.runs_csv, "is a folder, not a file");
   for (const std::string& name : config.solvers) make_controller(name, config.solver_options);
+  std::vector<std::string> known = plant_families();
+  known.push_back("repo");
+  for (const std::string& family : flags.families)
+    if (std::find(known.begin(), known.end(), family) == known.end())
+      fail_input("--families", fmt::format("unknown family '{}' (known: {})", family, fmt::join(known, ", ")));
   std::vector<experiments::RobustnessPlant> maps;
   for (std::size_t k = 0; k < flags.maps.size(); ++k) {
     const std::string& file = flags.maps[k];
@@ -46,6 +54,10 @@ void run_robustness(RobustnessFlags flags) {
     maps.push_back(experiments::robustness_map(std::filesystem::path(file).filename().string(), plant, flags.quick));
   }
   config.plants = experiments::robustness_plants(flags.quick ? 1 : flags.seeds, flags.quick);
+  if (!flags.families.empty())
+    std::erase_if(config.plants, [&](const experiments::RobustnessPlant& p) {
+      return std::find(flags.families.begin(), flags.families.end(), p.family) == flags.families.end();
+    });
   for (auto& m : maps) config.plants.push_back(std::move(m));
   experiments::run_robustness_bench(config, stdout);
 }
@@ -62,6 +74,9 @@ void add_bench_robustness_command(CLI::App& app) {
   cmd->add_option("--periods", sim.iterations, "periods per run")->capture_default_str();
   cmd->add_option("--seeds", flags->seeds, "generated plants per family and size")->capture_default_str();
   cmd->add_option("--task-seed", sim.seed, "seed of start nodes and tasks")->capture_default_str();
+  cmd->add_option("--families", flags->families,
+                  "only these generated families (comma-separated; 'repo' for the repo's plants); default: all")
+      ->delimiter(',');
   cmd->add_flag("--quick", flags->quick, "one plant per family and size, the heavy fleet only");
   cmd->add_option("--solvers", flags->config.solvers,
                   "solvers to run (default: greedy, exact, sa-onehot, sqa-reverse, pibt; pibt always runs as the reference)")

@@ -14,11 +14,11 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
                     "the paper's problem on one-way plants; docs/deadlocks.md) or paper (the paper's plain d* problem)",
                     "deadlock-aware");
   add_choice_option(cmd, "--route-search", config.candidates.route_search,
-                    {{"full", RouteSearch::full}, {"windowed", RouteSearch::windowed}},
-                    "full (a shortest path to the goal per candidate route) or windowed (only the period's arcs are "
+                    {{"auto", RouteSearch::automatic}, {"full", RouteSearch::full}, {"windowed", RouteSearch::windowed}},
+                    "full (a shortest path to the goal per candidate route), windowed (only the period's arcs are "
                     "searched, the rest priced by the distance to the goal: a cost that does not grow with the plant; "
-                    "routing/windowed_routes.hpp)",
-                    "full");
+                    "routing/windowed_routes.hpp) or auto (full up to 5e7 AGVs x plant nodes, windowed above)",
+                    "auto");
   cmd.add_option("--window-radius", config.candidates.window_radius,
                  "--route-search windowed: closed arcs are priced in within this many arcs of the AGV (at least the "
                  "horizon)")
@@ -59,6 +59,11 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
                  "deadlock-aware: contests in a row (each at most 3 periods after the one before) that give a "
                  "corridor its flow")
       ->capture_default_str()->check(whole_number(1, 1'000'000));
+  cmd.add_option("--corridor-flow-only-ways", config.traffic.corridor_flow_only_ways,
+                 "deadlock-aware: also give a flow to a corridor that is the only way from one of its ends to the "
+                 "other (closing it sends nobody round; by default the conflict rows and the yield rule settle who "
+                 "goes first there)")
+      ->capture_default_str();
   cmd.add_option("--priced-closures", config.candidates.priced_closures,
                  "deadlock-aware: route searches weigh a closed arc by its d* surcharge instead of as forbidden "
                  "(routes are still cut before it)")

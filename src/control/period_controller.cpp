@@ -62,7 +62,7 @@ void PeriodController::start(const Plant& plant, const DistanceTable& distances,
     if (traffic.corridor_flow)
       policies_.push_back(std::make_unique<CorridorFlow>(*corridors_, horizon, closed_arc_cost, traffic.drain_after,
                                                        traffic.corridor_flow_contested ? traffic.corridor_flow_memory : 0,
-                                                       traffic.corridor_flow_contests));
+                                                       traffic.corridor_flow_contests, traffic.corridor_flow_only_ways));
   }
   if (traffic.sidings)
     policies_.push_back(

@@ -67,6 +67,7 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
   // Random blocked windows become part of the run's configuration, so the summary lists them.
   SimulationConfig config = given;
   config.candidates.max_waits = effective_max_waits(config.candidates, controller);
+  config.candidates.route_search = effective_route_search(config.candidates.route_search, config.agvs, plant.num_nodes());
   config.replan_every = effective_replan_every(config.replan_every, config.candidates, config.agvs, controller);
   for (const BlockedWindow& w : person_windows(given.faults, plant, given.iterations * given.candidates.horizon,
                                                derive_seed(given.seed, seed_stream::people), 1.0 / given.speed_mps))
@@ -210,6 +211,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
       {"corridor_flow_contested", t.corridor_flow_contested},
       {"corridor_flow_memory", t.corridor_flow_memory},
       {"corridor_flow_contests", t.corridor_flow_contests},
+      {"corridor_flow_only_ways", t.corridor_flow_only_ways},
       {"dead_end_stack", t.dead_end_stack},
       {"sidings", t.sidings},
       {"rescue_after", t.rescue_after},

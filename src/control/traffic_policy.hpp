@@ -31,6 +31,12 @@ struct TrafficPolicyOptions {
   // an occasional face-off, and 4 keeps the flow for corridors contested again and again
   // (docs/deadlocks.md, "Planning every step").
   int corridor_flow_contests = 4;
+  // With it: a corridor that is the only way from one of its ends to the other (no way round
+  // without it, CorridorMap::has_way_round) gets a flow too. Off by default: closing the only
+  // way sends nobody round, it only makes them wait for the flow to turn; there the conflict
+  // rows and the yield rule settle who goes first (docs/deadlocks.md, "No flow on a corridor
+  // that is the only way").
+  bool corridor_flow_only_ways = false;
   bool dead_end_stack = true;  // a dead end takes AGVs last in, first out (false: one at a time)
   bool sidings = true;         // the yield rule: who gives way in a head-on meeting, and sidings
   int closed_arc_cost = 0;     // d* surcharge of an arc closed for now; 0 = automatic: 2 * horizon

@@ -429,7 +429,7 @@ std::vector<CandidateRoute> agv_group(const Plant& plant, const DistanceTable& d
     surcharge.raise_to(c.arc, c.surcharge);
     scratch.route_closed.raise_to(c.arc, closed_arc_search_weight(c, options));
   }
-  const bool rows = options.closure_rows && options.route_search == RouteSearch::full && restricted && agv.goal >= 0;
+  const bool rows = options.closure_rows && options.route_search != RouteSearch::windowed && restricted && agv.goal >= 0;
   if (rows) scratch.surcharge_row.compute(agv.goal, surcharge, agv.node);
   WeightedRow* surcharge_row = rows ? &scratch.surcharge_row : nullptr;
   WeightedRow* route_row = nullptr;

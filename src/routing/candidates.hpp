@@ -71,7 +71,19 @@ enum class Objective { paper, deadlock_aware };
 // routing/local_distances.hpp: a cost that does not grow with the plant). Both offer a shortest
 // route first; they break ties between equal routes differently, windowed ignores the penalty
 // method's weights outside the window and closures beyond the radius, so the plans differ.
-enum class RouteSearch { full, windowed };
+// RouteSearch::automatic (the default): full while the fleet times the plant's nodes stays
+// within kFullRouteSearchBudget, windowed above (effective_route_search). The full search costs
+// each AGV a search over the plant, so its period grows with both: on the 15k-node kiva grid it
+// takes greedy 0.37 s at 2,000 AGVs (3e7 node-AGVs), on the 50k grid 7.2 s at 10,000 (5e8), where
+// the windowed search takes 0.77 s (docs/bench/scale.md, "Windowed route searches"). Below the
+// budget the full search keeps its throughput where corridors flow (kiva.map: 6-10 % more goals
+// at 100-200 AGVs).
+enum class RouteSearch { full, windowed, automatic };
+inline constexpr long long kFullRouteSearchBudget = 50'000'000;  // AGVs x plant nodes
+inline RouteSearch effective_route_search(RouteSearch search, int agvs, int nodes) {
+  if (search != RouteSearch::automatic) return search;
+  return static_cast<long long>(agvs) * nodes <= kFullRouteSearchBudget ? RouteSearch::full : RouteSearch::windowed;
+}
 
 struct CandidateOptions {
   int horizon = 3;
@@ -113,7 +125,7 @@ struct CandidateOptions {
   // policies' choices stand. A tenth of wait_cost: it outweighs a real difference only where
   // more than ten AGVs of one conflict component would leave PIBT's paths for it.
   double suggestion_tie_cost = 1e-4;
-  RouteSearch route_search = RouteSearch::full;
+  RouteSearch route_search = RouteSearch::automatic;  // resolved by the controller; read as full if not
   // RouteSearch::windowed: closed arcs are priced within this many arcs of the AGV
   // (routing/local_distances.hpp); at least the horizon. Chosen by measurement (docs/bench/
   // scale.md, "Windowed route searches"): 20 costs kiva.map 6-10 % of its goals against the

@@ -79,6 +79,12 @@ std::vector<bool> CorridorFlow::close_against_flow(const FleetSnapshot& fleet, T
   return entry_closed;
 }
 
+bool CorridorFlow::may_flow(const Plant& plant, int c) {
+  if (may_flow_[c] < 0)
+    may_flow_[c] = only_ways_ || (map_.has_way_round(plant, c, 0) && map_.has_way_round(plant, c, 1));
+  return may_flow_[c] == 1;
+}
+
 bool CorridorFlow::contested(const FleetSnapshot& fleet, const std::vector<int>& occupants,
                              const std::vector<std::vector<CorridorRequest>>& at_end) const {
   std::array<bool, 2> near = {false, false};  // somebody on the junction in front of the end, heading in
@@ -101,6 +107,7 @@ void CorridorFlow::apply(const FleetSnapshot& fleet, TrafficDecisions& decisions
     if (corridor.ends.size() != 2) continue;
     const std::vector<int>& occupants = demand.occupants[c];
     std::vector<std::vector<CorridorRequest>> at_end(2);
+    if ((!occupants.empty() || !demand.requests[c].empty()) && !may_flow(fleet.plant(), c)) continue;
     for (const CorridorRequest& r : demand.requests[c]) at_end[r.end].push_back(r);
     if (contested_memory_ > 0) {
       // Contested in contests_ periods, each at most kRecontest after the one before: the flow

@@ -19,7 +19,11 @@
 //     periods after the last contest. Contested: AGVs inside want both ends, or an AGV on the
 //     junction in front of an end heads in there while those inside want to leave by it, or
 //     AGVs stand in front of both ends of the empty corridor, heading in.
-//     Elsewhere the problem's conflict rows and the yield rule settle who goes first. (Measured
+//     Elsewhere the problem's conflict rows and the yield rule settle who goes first.
+//   - Unless `only_ways` is set, a corridor that is the only way from one of its ends to the
+//     other (CorridorMap::has_way_round; on plants with one-way roads, many are) never gets a
+//     flow: closing it against the flow would send nobody round, only make them wait at its end
+//     until the flow turns. The conflict rows and the yield rule settle who goes first there. (Measured
 //     in docs/deadlocks.md, "A corridor flow where the traffic asks for one": on two-way grids
 //     and aisles a flow everywhere loses a quarter of the tasks; no flow at all loses a quarter to two
 //     thirds of the goals on RHCR's kiva.map at 200 AGVs, to head-on meetings in its one-cell
@@ -35,9 +39,10 @@ namespace agvroute {
 class CorridorFlow final : public TrafficPolicy {
  public:
   CorridorFlow(const CorridorMap& map, int horizon, long closed_arc_cost, int drain_after = 2,
-               int contested_memory = 0, int contests = 2)
+               int contested_memory = 0, int contests = 2, bool only_ways = false)
       : map_(map), horizon_(horizon), closed_arc_cost_(closed_arc_cost), drain_after_(drain_after),
-        contested_memory_(contested_memory), contests_(contests), flow_to_(map.corridors().size(), -1),
+        contested_memory_(contested_memory), contests_(contests), only_ways_(only_ways),
+        may_flow_(map.corridors().size(), -1), flow_to_(map.corridors().size(), -1),
         held_(map.corridors().size(), {0, 0}), at_start_(map.corridors().size(), {0, 0}),
         contested_until_(map.corridors().size(), -1), last_contest_(map.corridors().size(), -1), streak_(map.corridors().size(), 0) {}
   void apply(const FleetSnapshot& fleet, TrafficDecisions& decisions) override;
@@ -54,6 +59,8 @@ class CorridorFlow final : public TrafficPolicy {
   bool contested(const FleetSnapshot& fleet, const std::vector<int>& occupants,
                  const std::vector<std::vector<CorridorRequest>>& at_end) const;
   // Closes what runs against the flow; returns which entries are closed.
+  // Whether corridor c may get a flow (see the class comment); decided once, when first asked.
+  bool may_flow(const Plant& plant, int c);
   std::vector<bool> close_against_flow(const FleetSnapshot& fleet, TrafficDecisions& decisions, int c,
                                        bool occupied);
 
@@ -64,6 +71,8 @@ class CorridorFlow final : public TrafficPolicy {
   int drain_after_;
   int contested_memory_;
   int contests_;  // contests in a run that start a flow
+  bool only_ways_;
+  std::vector<signed char> may_flow_;             // [corridor]: -1 not yet asked, else may_flow's answer
   std::vector<int> flow_to_;                      // [corridor]
   std::vector<std::array<int, 2>> held_;          // [corridor][end]: periods a requester has waited there
   // held_ counts periods, not plans: with rolling re-planning (several plans a period) every plan

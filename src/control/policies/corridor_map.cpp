@@ -106,6 +106,24 @@ CorridorMap::CorridorMap(const Plant& plant) : corridor_(plant.num_nodes(), -1),
   }
 }
 
+bool CorridorMap::has_way_round(const Plant& plant, int c, int from) const {
+  const Corridor& corridor = corridors_[c];
+  const int source = corridor.ends[from].outside, target = corridor.ends[1 - from].outside;
+  if (source == target) return true;  // both ends on one junction: nobody needs c to get across
+  std::vector<bool> seen(plant.num_nodes(), false);
+  std::vector<int> queue{source};
+  seen[source] = true;
+  for (std::size_t k = 0; k < queue.size(); ++k)
+    for (int a : plant.out_arcs(queue[k])) {
+      const int v = plant.arc(a).to;
+      if (seen[v] || corridor_[v] == c) continue;
+      if (v == target) return true;
+      seen[v] = true;
+      queue.push_back(v);
+    }
+  return false;
+}
+
 CorridorDemand corridor_demand(const CorridorMap& map, const FleetSnapshot& fleet, int horizon) {
   const Plant& plant = fleet.plant();
   const auto& corridors = map.corridors();

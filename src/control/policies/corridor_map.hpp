@@ -30,6 +30,10 @@ class CorridorMap {
   int corridor_of(int node) const { return corridor_[node]; }  // -1 outside corridors
   int position(int node) const { return position_[node]; }     // index in its corridor's nodes
   const std::vector<Corridor>& corridors() const { return corridors_; }
+  // Whether through corridor c's end `from` reaches its other end by another way: a path from
+  // the junction outside `from` to the junction outside the other end that does not enter c.
+  // A breadth-first search that stops at the other end, so it is short wherever a way round is.
+  bool has_way_round(const Plant& plant, int c, int from) const;
 
  private:
   std::vector<int> corridor_, position_;

@@ -224,6 +224,57 @@ TEST(CorridorFlow, AContestedCorridorGetsAFlowWhileInUse) {
   EXPECT_TRUE(top_closed(flow, facing, 55));
 }
 
+// A two-way corridor 1 - 2 between junctions 0 and 3 whose only other way is a one-way road
+// back, 3 -> 4 -> 5 -> 6 -> 7 -> 0: from 3 there is a way round to 0, from 0 none to 3.
+Plant bridge_with_one_way_return() {
+  nlohmann::json doc = {{"name", "bridge"}, {"nodes", nlohmann::json::array()}, {"edges", nlohmann::json::array()}};
+  const std::vector<std::pair<int, int>> xy = {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 1}, {2, 1}, {1, 1}, {0, 1}};
+  for (int i = 0; i < 8; ++i)
+    doc["nodes"].push_back({{"id", i}, {"x", xy[i].first}, {"y", xy[i].second}, {"station", i == 5 || i == 6}});
+  for (int i = 0; i < 3; ++i) doc["edges"].push_back({{"from", i}, {"to", i + 1}, {"bidirectional", true}});
+  for (int i = 3; i < 8; ++i) doc["edges"].push_back({{"from", i}, {"to", (i + 1) % 8}, {"bidirectional", false}});
+  return Plant::from_json(doc, "bridge");
+}
+
+TEST(CorridorMap, AWayRoundIsAnotherWayBetweenTheCorridorsEnds) {
+  const Plant plant = bridge_with_one_way_return();
+  const CorridorMap map(plant);
+  ASSERT_EQ(map.corridors().size(), 1u);
+  const auto& corridor = map.corridors()[0];
+  ASSERT_EQ(corridor.ends.size(), 2u);
+  const int at_0 = corridor.ends[0].outside == plant.index_of(0) ? 0 : 1;
+  EXPECT_FALSE(map.has_way_round(plant, 0, at_0));     // 0 -> 3 only through the corridor
+  EXPECT_TRUE(map.has_way_round(plant, 0, 1 - at_0));  // 3 -> 0 round the one-way road too
+  // On RHCR's kiva.map every corridor (its one-cell connectors) has a way round both ways.
+  const Plant kiva = testkit::kiva_map();
+  const CorridorMap connectors(kiva);
+  int through = 0;
+  for (int c = 0; c < static_cast<int>(connectors.corridors().size()); ++c) {
+    if (connectors.corridors()[c].ends.size() != 2) continue;
+    ++through;
+    EXPECT_TRUE(connectors.has_way_round(kiva, c, 0) && connectors.has_way_round(kiva, c, 1)) << c;
+  }
+  EXPECT_GT(through, 0);
+}
+
+// A corridor that is the only way from one end to the other gets no flow (closing it would send
+// nobody round); with corridor_flow_only_ways it gets one as any other.
+TEST(CorridorFlow, NoFlowOnACorridorThatIsTheOnlyWay) {
+  const Plant plant = bridge_with_one_way_return();
+  const DistanceTable distances(plant);
+  const CorridorMap map(plant);
+  // AGV 0 inside heads for 3 and on to station 5; AGV 1 waits at 3 to come through to 0 and 6.
+  const std::vector<AgvAt> agvs = {{1, 5}, {3, 6}};
+  const int into_top = plant.arc_between(plant.index_of(3), plant.index_of(2));
+  for (const bool only_ways : {false, true}) {
+    CorridorFlow flow(map, kHorizon, kClosedCost, 2, /*contested_memory=*/0, 2, only_ways);
+    TrafficDecisions d = decisions_with_ranks({0.5, 0.5});
+    flow.apply(fleet_of(plant, distances, agvs), d);
+    EXPECT_EQ(flow.flow_to(0) >= 0, only_ways);
+    EXPECT_EQ(closes(d.restrictions[1], into_top), only_ways);
+  }
+}
+
 // With 4 contests in a run (the default): a face-off now and then starts no flow; one contested
 // again and again does, at its fourth contest. A gap of more than 3 periods starts the run anew.
 // (With the count switched off, 2 as before, the flow starts at the second contest: checked.)

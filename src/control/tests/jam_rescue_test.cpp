@@ -104,9 +104,11 @@ TEST(JamRescue, KeepsAFishboneRunFromStalling) {
   const auto [with, without] = greedy_with_and_without(plant, config, off);
   EXPECT_EQ(with.collisions, 0);
   // Not a proof of the 10-period bound (docs/deadlocks.md says where the argument ends), but
-  // the jam is gone: without the rescue most AGVs stand for most of the run.
+  // the jam is gone: without the rescue some AGV gets no closer to its goal for most of the run
+  // (standing, or since corridors that are the only way have no flow, going back and forth).
   EXPECT_LE(with.max_stall_periods, 20);
-  EXPECT_GT(without.max_stall_periods, 60);
+  EXPECT_GT(without.max_no_progress_periods, 60);
+  EXPECT_LT(with.max_no_progress_periods, 60);
   EXPECT_GT(with.completed_tasks, without.completed_tasks);
 }
 

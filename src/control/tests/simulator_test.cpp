@@ -137,6 +137,7 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   config.traffic.corridor_flow = false;
   config.traffic.corridor_flow_memory = 9;
   config.traffic.corridor_flow_contests = 5;
+  config.traffic.corridor_flow_only_ways = true;
   config.traffic.pibt_candidates = false;
   config.traffic.rescue_after = 7;
   config.candidates.onward_past_dropoff = false;
@@ -152,6 +153,7 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   EXPECT_EQ(settings.at("corridor_flow_contested"), true);
   EXPECT_EQ(settings.at("corridor_flow_memory"), 9);
   EXPECT_EQ(settings.at("corridor_flow_contests"), 5);
+  EXPECT_EQ(settings.at("corridor_flow_only_ways"), true);
   EXPECT_EQ(settings.at("pibt_candidates"), false);
   EXPECT_EQ(settings.at("pibt_tie_cost"), 0.25);
   EXPECT_EQ(settings.at("traffic_blocks"), true);
@@ -192,6 +194,29 @@ TEST(Simulator, WindowedRouteSearchRunsCollisionFreeOnATwoWayGrid) {
   const int full = tasks(RouteSearch::full), windowed = tasks(RouteSearch::windowed);
   EXPECT_GT(full, 0);
   EXPECT_GE(windowed, 0.8 * full) << "full " << full << ", windowed " << windowed;
+}
+
+// The route search by default (RouteSearch::automatic): full while AGVs x plant nodes stays
+// within the budget, windowed above, an explicit choice as given; summary.json says which ran.
+TEST(Simulator, RouteSearchIsFullUpToTheBudgetAndWindowedAbove) {
+  const int nodes = 14'865;  // the kiva grid of docs/bench/scale.md
+  EXPECT_EQ(effective_route_search(RouteSearch::automatic, 2'000, nodes), RouteSearch::full);
+  EXPECT_EQ(effective_route_search(RouteSearch::automatic, 4'000, nodes), RouteSearch::windowed);
+  EXPECT_EQ(effective_route_search(RouteSearch::automatic, 10'000, 48'885), RouteSearch::windowed);
+  EXPECT_EQ(effective_route_search(RouteSearch::automatic, 1, static_cast<int>(kFullRouteSearchBudget)),
+            RouteSearch::full);
+  EXPECT_EQ(effective_route_search(RouteSearch::automatic, 2, static_cast<int>(kFullRouteSearchBudget)),
+            RouteSearch::windowed);
+  EXPECT_EQ(effective_route_search(RouteSearch::full, 10'000, 48'885), RouteSearch::full);
+  EXPECT_EQ(effective_route_search(RouteSearch::windowed, 2, 10), RouteSearch::windowed);
+  const Plant plant = Plant::default_plant();
+  auto controller = make_controller("greedy", {});
+  SimulationConfig config;
+  config.agvs = 4;
+  config.iterations = 2;
+  ASSERT_EQ(config.candidates.route_search, RouteSearch::automatic);
+  const auto summary = nlohmann::json::parse(summary_json(simulate(plant, *controller, config)).dump());
+  EXPECT_EQ(summary.at("settings").at("route_search"), "full");
 }
 
 // Timed routes (routing/wait_variants.hpp) by default where measured to help: the solver's
