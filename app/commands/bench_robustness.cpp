@@ -53,11 +53,7 @@ void run_robustness(RobustnessFlags flags) {
                                        : Plant::from_json(import_plant(text, from, file).plant, file);
     maps.push_back(experiments::robustness_map(std::filesystem::path(file).filename().string(), plant, flags.quick));
   }
-  config.plants = experiments::robustness_plants(flags.quick ? 1 : flags.seeds, flags.quick);
-  if (!flags.families.empty())
-    std::erase_if(config.plants, [&](const experiments::RobustnessPlant& p) {
-      return std::find(flags.families.begin(), flags.families.end(), p.family) == flags.families.end();
-    });
+  config.plants = experiments::robustness_plants(flags.quick ? 1 : flags.seeds, flags.quick, flags.families);
   for (auto& m : maps) config.plants.push_back(std::move(m));
   experiments::run_robustness_bench(config, stdout);
 }

@@ -53,7 +53,9 @@ struct RobustnessPlant {
   Plant plant;
   std::vector<int> fleets;   // AGVs per run
 };
-std::vector<RobustnessPlant> robustness_plants(int seeds, bool quick);  // generated + the repo's
+// Generated plants + the repo's; with `families` only the plants of those families ("repo": the
+// repo's plants), which the caller has checked are names of plant_families() or "repo".
+std::vector<RobustnessPlant> robustness_plants(int seeds, bool quick, const std::vector<std::string>& families = {});
 RobustnessPlant robustness_map(const std::string& name, Plant plant, bool quick);
 struct RobustnessBenchConfig {
   std::vector<RobustnessPlant> plants;

@@ -73,9 +73,13 @@ std::string share(int part, int whole) {
 
 }  // namespace
 
-std::vector<RobustnessPlant> robustness_plants(int seeds, bool quick) {
+std::vector<RobustnessPlant> robustness_plants(int seeds, bool quick, const std::vector<std::string>& families) {
+  auto wanted = [&](const std::string& family) {
+    return families.empty() || std::find(families.begin(), families.end(), family) != families.end();
+  };
   std::vector<RobustnessPlant> plants;
   for (const std::string& family : plant_families()) {
+    if (!wanted(family)) continue;
     const std::vector<Size>& sizes = family_sizes().at(family);
     for (std::size_t k = 0; k < sizes.size(); ++k) {
       for (int seed = 1; seed <= seeds; ++seed) {
@@ -95,6 +99,7 @@ std::vector<RobustnessPlant> robustness_plants(int seeds, bool quick) {
       }
     }
   }
+  if (!wanted("repo")) return plants;
   auto repo = [&](const std::string& name, Plant plant) {
     RobustnessPlant p{name, "repo", std::move(plant), {}};
     p.fleets = fleet_sizes(p.plant, quick);

@@ -25,6 +25,17 @@ TEST(RobustnessBench, CoversEveryFamilyWithThirtyGeneratedPlantsAndTheRepoPlants
   EXPECT_EQ(repo, 3);
 }
 
+// `bench robustness --families random,repo`: those plants only, every seed of every size.
+TEST(RobustnessBench, FamiliesSelectThePlants) {
+  const auto plants = experiments::robustness_plants(3, false, {"random", "repo"});
+  std::map<std::string, int> per_family;
+  for (const auto& p : plants) ++per_family[p.family];
+  EXPECT_EQ(per_family.size(), 2u);
+  EXPECT_EQ(per_family["random"], 6);  // 2 sizes x 3 seeds
+  EXPECT_EQ(per_family["repo"], 3);
+  EXPECT_EQ(experiments::robustness_plants(3, false, {"kiva"}).size(), 6u);
+}
+
 namespace {
 
 // Greedy against PIBT on the first two plants of the quick benchmark.
