@@ -19,15 +19,17 @@
 //     periods after the last contest. Contested: AGVs inside want both ends, or an AGV on the
 //     junction in front of an end heads in there while those inside want to leave by it, or
 //     AGVs stand in front of both ends of the empty corridor, heading in.
-//     Elsewhere the problem's conflict rows and the yield rule settle who goes first.
-//   - Unless `only_ways` is set, a corridor that is the only way from one of its ends to the
-//     other (CorridorMap::has_way_round; on plants with one-way roads, many are) never gets a
-//     flow: closing it against the flow would send nobody round, only make them wait at its end
-//     until the flow turns. The conflict rows and the yield rule settle who goes first there. (Measured
+//     Elsewhere the problem's conflict rows and the yield rule settle who goes first. (Measured
 //     in docs/deadlocks.md, "A corridor flow where the traffic asks for one": on two-way grids
 //     and aisles a flow everywhere loses a quarter of the tasks; no flow at all loses a quarter to two
 //     thirds of the goals on RHCR's kiva.map at 200 AGVs, to head-on meetings in its one-cell
 //     connectors.)
+//   - Unless `only_ways` is set, a corridor that is the only way from one of its ends to the
+//     other (CorridorMap::has_way_round; on plants with one-way roads, many are) never gets a
+//     flow: closing it against the flow would send nobody round, only make them wait at its end
+//     until the flow turns. The conflict rows and the yield rule settle who goes first there
+//     (docs/deadlocks.md, "No flow on a corridor that is the only way": +3-4 % tasks for exact on
+//     generated random plants; every corridor of kiva.map has a way round).
 #include <array>
 #include <vector>
 
@@ -58,9 +60,9 @@ class CorridorFlow final : public TrafficPolicy {
   // (see the class comment).
   bool contested(const FleetSnapshot& fleet, const std::vector<int>& occupants,
                  const std::vector<std::vector<CorridorRequest>>& at_end) const;
-  // Closes what runs against the flow; returns which entries are closed.
   // Whether corridor c may get a flow (see the class comment); decided once, when first asked.
   bool may_flow(const Plant& plant, int c);
+  // Closes what runs against the flow; returns which entries are closed.
   std::vector<bool> close_against_flow(const FleetSnapshot& fleet, TrafficDecisions& decisions, int c,
                                        bool occupied);
 
