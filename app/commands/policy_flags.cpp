@@ -68,6 +68,17 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
                  "deadlock-aware: route searches weigh a closed arc by its d* surcharge instead of as forbidden "
                  "(routes are still cut before it)")
       ->capture_default_str();
+  cmd.add_option("--congestion-price", config.traffic.congestion_price,
+                 "deadlock-aware: an arc costs this many extra arcs, in the route searches and in d*, per AGV whose "
+                 "preferred path takes it the other way soon (expected waiting; control/policies/"
+                 "congestion_pricing.hpp); 0: off")
+      ->capture_default_str()->check(finite_number(0, 1000));
+  cmd.add_option("--congestion-lookahead", config.traffic.congestion_lookahead,
+                 "--congestion-price: arcs of each AGV's preferred path that count as its traffic (0: the horizon)")
+      ->capture_default_str()->check(whole_number(0, 1'000'000));
+  cmd.add_option("--congestion-cap", config.traffic.congestion_cap,
+                 "--congestion-price: an arc's price in arcs at most")
+      ->capture_default_str()->check(whole_number(1, 1'000'000));
   cmd.add_option("--dead-end-stack", config.traffic.dead_end_stack,
                  "deadlock-aware: a dead end takes a further AGV when all inside are deeper in than it must go "
                  "(false: one AGV at a time)")

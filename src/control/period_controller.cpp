@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "control/component_fallback.hpp"
+#include "control/policies/congestion_pricing.hpp"
 #include "control/policies/corridor_flow.hpp"
 #include "control/policies/dead_end_stack.hpp"
 #include "control/policies/fault_obstacles.hpp"
@@ -64,6 +65,13 @@ void PeriodController::start(const Plant& plant, const DistanceTable& distances,
                                                        traffic.corridor_flow_contested ? traffic.corridor_flow_memory : 0,
                                                        traffic.corridor_flow_contests, traffic.corridor_flow_only_ways));
   }
+  // Congestion prices need the full route search: every AGV's d* becomes a search of its own
+  // (docs/bench/scale.md, "Congestion pricing"), which the windowed search is there to avoid.
+  const bool full_search = effective_route_search(setup.candidates.route_search, n, plant.num_nodes()) != RouteSearch::windowed;
+  if (traffic.congestion_price > 0 && full_search)
+    policies_.push_back(std::make_unique<CongestionPricing>(
+        traffic.congestion_price, traffic.congestion_lookahead > 0 ? traffic.congestion_lookahead : horizon,
+        traffic.congestion_cap));
   if (traffic.sidings)
     policies_.push_back(
         std::make_unique<YieldRule>(n, horizon, corridors_ ? &*corridors_ : nullptr, traffic.yield_periods));

@@ -37,6 +37,12 @@ struct TrafficPolicyOptions {
   // rows and the yield rule settle who goes first (docs/deadlocks.md, "No flow on a corridor
   // that is the only way").
   bool corridor_flow_only_ways = false;
+  // Expected waiting priced into the routes (control/policies/congestion_pricing.hpp): an arc
+  // costs congestion_price extra arcs per AGV whose preferred path takes it the other way within
+  // its next congestion_lookahead arcs (0: the horizon), at most congestion_cap; 0: off.
+  double congestion_price = 1;
+  int congestion_lookahead = 0;
+  int congestion_cap = 20;
   bool dead_end_stack = true;  // a dead end takes AGVs last in, first out (false: one at a time)
   bool sidings = true;         // the yield rule: who gives way in a head-on meeting, and sidings
   int closed_arc_cost = 0;     // d* surcharge of an arc closed for now; 0 = automatic: 2 * horizon

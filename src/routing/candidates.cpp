@@ -367,6 +367,10 @@ std::vector<CandidateRoute> priced_group(const Plant& plant, const DistanceTable
     }
     const bool ends_on_keep_clear = contains(r.keep_clear, prefix.back());
     double cost = agv.goal < 0 ? (aware ? options.idle_move_cost : 0.0) * length : weight * remaining(prefix);
+    // Priced arcs taken within the period cost what they cost in d* (closed ones are never taken).
+    if (agv.goal >= 0 && r.priced_arcs)
+      for (std::size_t s = 0; s + 1 < prefix.size(); ++s)
+        if (prefix[s] != prefix[s + 1]) cost += weight * surcharge.extra(plant.arc_between(prefix[s], prefix[s + 1]));
     cost += options.wait_cost * waits;
     if (suggested && prefix != *suggested) cost += options.suggestion_tie_cost;
     group.push_back(make_route(plant, std::move(prefix), options.horizon, cost));
@@ -409,10 +413,17 @@ std::vector<CandidateRoute> agv_group(const Plant& plant, const DistanceTable& d
                                       const std::vector<bool>& occupied, GroupScratch& scratch) {
   const bool aware = options.objective == Objective::deadlock_aware;
   const RouteRestrictions& r = agv.restrictions;
-  const bool restricted = aware && !r.closed_arcs.empty();
-  const std::vector<RouteRestrictions::ClosedArc> none;
-  const auto& closed_arcs = restricted ? r.closed_arcs : none;
   ArcSurcharges &closed = scratch.closed, &surcharge = scratch.surcharge, &extra = scratch.extra;
+  // Priced arcs (expected waiting): the same extra weight in d* and in the searches, not closed.
+  const bool priced = aware && agv.goal >= 0 && r.priced_arcs && !r.priced_arcs->arcs.empty();
+  if (priced)
+    for (const auto& p : r.priced_arcs->arcs) {
+      surcharge.raise_to(p.arc, p.surcharge);
+      scratch.route_closed.raise_to(p.arc, p.surcharge);
+    }
+  const bool restricted = aware && (!r.closed_arcs.empty() || priced);
+  const std::vector<RouteRestrictions::ClosedArc> none;
+  const auto& closed_arcs = aware ? r.closed_arcs : none;
   // Windowed: only what lies in the AGV's ball counts (routing/local_distances.hpp), so only
   // that is looked at: the traffic policies close the same hundreds of arcs for every AGV.
   const bool windowed = options.route_search == RouteSearch::windowed;
@@ -434,7 +445,7 @@ std::vector<CandidateRoute> agv_group(const Plant& plant, const DistanceTable& d
   WeightedRow* surcharge_row = rows ? &scratch.surcharge_row : nullptr;
   WeightedRow* route_row = nullptr;
   if (rows && !(aware && r.immobile) && agv.goal != agv.node) {
-    if (options.priced_closures) {  // the searches weigh closed arcs as d* does: the same row
+    if (options.priced_closures || closed.arcs().empty()) {  // the searches weigh arcs as d* does: the same row
       route_row = surcharge_row;
     } else {
       scratch.route_row.compute(agv.goal, scratch.route_closed, agv.node);

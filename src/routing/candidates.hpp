@@ -23,6 +23,8 @@
 //     policies: routes never take a closed arc, and d* is measured with the closed arcs
 //     priced in, so an AGV whose way back is closed goes on and round; routes never end on a
 //     no-stop node;
+//   - priced arcs (route_restrictions.hpp, the controller's congestion prices): they weigh
+//     their price in the route searches and in d*, and a route pays for those it takes;
 //   - evasion routes: an AGV within H arcs of a two-way road that is blocked (its preferred
 //     next node is occupied) or has stalled also gets routes that leave by its other arcs
 //     and keep going away for up to H arcs, with their honest, higher d*;

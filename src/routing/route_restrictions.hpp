@@ -3,6 +3,7 @@
 // problem's own terms (arcs, nodes, costs). routing/ knows these restrictions, not the policies
 // that set them (control/policies/); every solver then obeys them, because they shape the
 // candidate routes and their costs.
+#include <memory>
 #include <vector>
 
 namespace agvroute {
@@ -17,6 +18,13 @@ struct RouteRestrictions {
     long surcharge = 0;
   };
   std::vector<ClosedArc> closed_arcs;
+  // Arcs a route may take at a price: extra arcs in the route searches, in d* and for a route
+  // that takes them within the period (the expected wait for opposing traffic,
+  // control/policies/congestion_pricing.hpp). Shared: every AGV gets the same prices.
+  struct ArcPrices {
+    std::vector<ClosedArc> arcs;  // every priced arc, `surcharge` its price
+  };
+  std::shared_ptr<const ArcPrices> priced_arcs;
   // Nodes no route may end on; waiting on one costs more than any way round.
   std::vector<int> no_stop;
   // A path another AGV needs (node indices), and where that AGV stands: the AGV gets a
@@ -30,7 +38,7 @@ struct RouteRestrictions {
   bool immobile = false;
 
   bool empty() const {
-    return closed_arcs.empty() && no_stop.empty() && keep_clear.empty() && !give_way && !immobile;
+    return closed_arcs.empty() && !priced_arcs && no_stop.empty() && keep_clear.empty() && !give_way && !immobile;
   }
 };
 

@@ -99,6 +99,7 @@ TEST(JamRescue, KeepsAFishboneRunFromStalling) {
   config.agvs = 10;
   config.iterations = 120;
   config.traffic.pibt_candidates = false;  // the rescue alone
+  config.traffic.congestion_price = 0;     // the jam as found (congestion prices shorten it)
   SimulationConfig off = config;
   off.traffic.rescue_after = 0;
   const auto [with, without] = greedy_with_and_without(plant, config, off);
@@ -245,6 +246,7 @@ TEST(JamRescue, GetsALivelockedRunGoing) {
   config.agvs = 20;
   config.iterations = 200;
   config.seed = 3;
+  config.traffic.congestion_price = 0;  // the livelock as found: with congestion prices it does not arise
   SimulationConfig off = config;
   off.traffic.rescue_no_progress = 0;
   const auto [with, without] = greedy_with_and_without(plant, config, off);

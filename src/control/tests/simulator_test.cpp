@@ -140,6 +140,9 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   config.traffic.corridor_flow_only_ways = true;
   config.traffic.pibt_candidates = false;
   config.traffic.rescue_after = 7;
+  config.traffic.congestion_price = 2;
+  config.traffic.congestion_lookahead = 5;
+  config.traffic.congestion_cap = 7;
   config.candidates.onward_past_dropoff = false;
   config.candidates.priced_closures = true;
   config.candidates.route_search = RouteSearch::windowed;
@@ -158,6 +161,9 @@ TEST(Simulator, SummarySaysWhichPoliciesAndDispatchTheRunUsed) {
   EXPECT_EQ(settings.at("pibt_tie_cost"), 0.25);
   EXPECT_EQ(settings.at("traffic_blocks"), true);
   EXPECT_EQ(settings.at("rescue_after"), 7);
+  EXPECT_EQ(settings.at("congestion_price"), 0);  // windowed route search: no prices
+  EXPECT_EQ(settings.at("congestion_lookahead"), 5);
+  EXPECT_EQ(settings.at("congestion_cap"), 7);
   EXPECT_EQ(settings.at("onward_past_dropoff"), false);
   EXPECT_EQ(settings.at("onward_past_pickup"), true);
   EXPECT_EQ(settings.at("priced_closures"), true);
@@ -217,6 +223,7 @@ TEST(Simulator, RouteSearchIsFullUpToTheBudgetAndWindowedAbove) {
   ASSERT_EQ(config.candidates.route_search, RouteSearch::automatic);
   const auto summary = nlohmann::json::parse(summary_json(simulate(plant, *controller, config)).dump());
   EXPECT_EQ(summary.at("settings").at("route_search"), "full");
+  EXPECT_EQ(summary.at("settings").at("congestion_price"), 1);  // congestion prices need the full search
 }
 
 // Timed routes (routing/wait_variants.hpp) by default where measured to help: the solver's

@@ -1,0 +1,40 @@
+#include "control/policies/congestion_pricing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace agvroute {
+
+std::vector<RouteRestrictions::ClosedArc> CongestionPricing::prices(const FleetSnapshot& fleet) const {
+  const Plant& plant = fleet.plant();
+  std::vector<int> heading(plant.num_arcs(), 0);  // AGVs whose next `lookahead` arcs take the arc
+  for (int i = 0; i < fleet.size(); ++i) {
+    if (fleet.agv(i).goal < 0) continue;
+    const std::vector<int>& path = fleet.preferred_path(i);
+    const std::size_t arcs = std::min<std::size_t>(path.size() - 1, static_cast<std::size_t>(lookahead_));
+    for (std::size_t s = 0; s < arcs; ++s) {
+      const int a = plant.arc_between(path[s], path[s + 1]);
+      if (a >= 0) ++heading[a];
+    }
+  }
+  std::vector<RouteRestrictions::ClosedArc> priced;
+  for (int a = 0; a < plant.num_arcs(); ++a) {
+    const int back = plant.arc_between(plant.arc(a).to, plant.arc(a).from);
+    if (back < 0 || heading[back] == 0) continue;
+    const long price = std::min<long>(cap_, std::lround(price_ * heading[back]));
+    if (price > 0) priced.push_back({a, price});
+  }
+  return priced;
+}
+
+void CongestionPricing::apply(const FleetSnapshot& fleet, TrafficDecisions& decisions) {
+  if (price_ <= 0 || lookahead_ <= 0) return;
+  RouteRestrictions::ArcPrices table;
+  table.arcs = prices(fleet);
+  if (table.arcs.empty()) return;
+  auto priced = std::make_shared<const RouteRestrictions::ArcPrices>(std::move(table));
+  for (int i = 0; i < fleet.size(); ++i)
+    if (fleet.agv(i).goal >= 0) decisions.restrictions[i].priced_arcs = priced;
+}
+
+}  // namespace agvroute

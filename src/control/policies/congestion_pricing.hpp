@@ -1,0 +1,36 @@
+#pragma once
+// Expected waiting priced into the routes: an arc that AGVs are heading along the other way
+// costs more, in the route searches and in d*, so the candidates and the objective look past
+// congestion instead of only at the distance (issue 14).
+//
+// After Chen, Harabor, Li & Stuckey, "Traffic flow optimisation for lifelong multi-agent path
+// finding" (AAAI 2024): guide paths are planned on edge costs of 1 plus the expected delay from
+// opposing traffic, so that agents spread over parallel aisles instead of meeting head-on in
+// one. Here the opposing traffic of an arc u -> v is the number of AGVs whose preferred path
+// (FleetSnapshot::preferred_path) takes v -> u within its next `lookahead` arcs, and the arc's
+// price is `price` arcs per such AGV (rounded, at most `cap`). An AGV with a task pays them in
+// its route searches, in d* and for the priced arcs its route takes within the period. Every AGV
+// gets the same prices (its own path never runs against itself); they are extra costs, not
+// closures: a route may take a priced arc, and pays its price (routing/route_restrictions.hpp,
+// priced_arcs).
+#include <memory>
+#include <vector>
+
+#include "control/traffic_policy.hpp"
+
+namespace agvroute {
+
+class CongestionPricing final : public TrafficPolicy {
+ public:
+  CongestionPricing(double price, int lookahead, int cap) : price_(price), lookahead_(lookahead), cap_(cap) {}
+  void apply(const FleetSnapshot& fleet, TrafficDecisions& decisions) override;
+
+  // The prices of one snapshot: every arc with opposing traffic and its price, by arc index.
+  std::vector<RouteRestrictions::ClosedArc> prices(const FleetSnapshot& fleet) const;
+
+ private:
+  double price_;
+  int lookahead_, cap_;
+};
+
+}  // namespace agvroute
