@@ -212,8 +212,10 @@ nlohmann::json summary_json(const SimulationResult& r) {
       {"corridor_flow_memory", t.corridor_flow_memory},
       {"corridor_flow_contests", t.corridor_flow_contests},
       {"corridor_flow_only_ways", t.corridor_flow_only_ways},
-      // The prices need the full route search (control/period_controller.cpp): 0 where it did not run.
-      {"congestion_price", c.route_search == RouteSearch::windowed ? 0.0 : t.congestion_price},
+      // The prices need the deadlock-aware objective and the full route search
+      // (control/period_controller.cpp): 0 where they did not run.
+      {"congestion_price",
+       c.route_search == RouteSearch::windowed || c.objective == Objective::paper ? 0.0 : t.congestion_price},
       {"congestion_lookahead", t.congestion_lookahead > 0 ? t.congestion_lookahead : c.horizon},
       {"congestion_cap", t.congestion_cap},
       {"dead_end_stack", t.dead_end_stack},

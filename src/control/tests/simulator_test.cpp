@@ -224,6 +224,9 @@ TEST(Simulator, RouteSearchIsFullUpToTheBudgetAndWindowedAbove) {
   const auto summary = nlohmann::json::parse(summary_json(simulate(plant, *controller, config)).dump());
   EXPECT_EQ(summary.at("settings").at("route_search"), "full");
   EXPECT_EQ(summary.at("settings").at("congestion_price"), 1);  // congestion prices need the full search
+  config.candidates.objective = Objective::paper;  // and the deadlock-aware objective
+  const auto paper = nlohmann::json::parse(summary_json(simulate(plant, *controller, config)).dump());
+  EXPECT_EQ(paper.at("settings").at("congestion_price"), 0);
 }
 
 // Timed routes (routing/wait_variants.hpp) by default where measured to help: the solver's
