@@ -66,7 +66,7 @@ void PeriodController::start(const Plant& plant, const DistanceTable& distances,
                                                        traffic.corridor_flow_contests, traffic.corridor_flow_only_ways));
   }
   // Congestion prices need the full route search: every AGV's d* becomes a search of its own
-  // (docs/bench/scale.md, "Congestion pricing"), which the windowed search is there to avoid.
+  // (docs/bench/scale.md, "Congestion prices"), which the windowed search is there to avoid.
   const bool full_search = effective_route_search(setup.candidates.route_search, n, plant.num_nodes()) != RouteSearch::windowed;
   if (traffic.congestion_price > 0 && full_search)
     policies_.push_back(std::make_unique<CongestionPricing>(

@@ -415,9 +415,9 @@ std::vector<CandidateRoute> agv_group(const Plant& plant, const DistanceTable& d
   const RouteRestrictions& r = agv.restrictions;
   ArcSurcharges &closed = scratch.closed, &surcharge = scratch.surcharge, &extra = scratch.extra;
   // Priced arcs (expected waiting): the same extra weight in d* and in the searches, not closed.
-  const bool priced = aware && agv.goal >= 0 && r.priced_arcs && !r.priced_arcs->arcs.empty();
+  const bool priced = aware && agv.goal >= 0 && r.priced_arcs && !r.priced_arcs->empty();
   if (priced)
-    for (const auto& p : r.priced_arcs->arcs) {
+    for (const auto& p : *r.priced_arcs) {
       surcharge.raise_to(p.arc, p.surcharge);
       scratch.route_closed.raise_to(p.arc, p.surcharge);
     }

@@ -21,10 +21,8 @@ struct RouteRestrictions {
   // Arcs a route may take at a price: extra arcs in the route searches, in d* and for a route
   // that takes them within the period (the expected wait for opposing traffic,
   // control/policies/congestion_pricing.hpp). Shared: every AGV gets the same prices.
-  struct ArcPrices {
-    std::vector<ClosedArc> arcs;  // every priced arc, `surcharge` its price
-  };
-  std::shared_ptr<const ArcPrices> priced_arcs;
+  // Each priced arc once, `surcharge` its price.
+  std::shared_ptr<const std::vector<ClosedArc>> priced_arcs;
   // Nodes no route may end on; waiting on one costs more than any way round.
   std::vector<int> no_stop;
   // A path another AGV needs (node indices), and where that AGV stands: the AGV gets a

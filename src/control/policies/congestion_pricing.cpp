@@ -29,10 +29,8 @@ std::vector<RouteRestrictions::ClosedArc> CongestionPricing::prices(const FleetS
 
 void CongestionPricing::apply(const FleetSnapshot& fleet, TrafficDecisions& decisions) {
   if (price_ <= 0 || lookahead_ <= 0) return;
-  RouteRestrictions::ArcPrices table;
-  table.arcs = prices(fleet);
-  if (table.arcs.empty()) return;
-  auto priced = std::make_shared<const RouteRestrictions::ArcPrices>(std::move(table));
+  auto priced = std::make_shared<const std::vector<RouteRestrictions::ClosedArc>>(prices(fleet));
+  if (priced->empty()) return;
   for (int i = 0; i < fleet.size(); ++i)
     if (fleet.agv(i).goal >= 0) decisions.restrictions[i].priced_arcs = priced;
 }
