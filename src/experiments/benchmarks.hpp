@@ -52,6 +52,11 @@ struct RobustnessPlant {
   std::string name, family;  // family: a generator family, "repo" or "map"
   Plant plant;
   std::vector<int> fleets;   // AGVs per run
+  // 0: the runs take the benchmark's task seed; k > 0: its k-th derived stream
+  // (util/rng.hpp's derive_seed). A family whose layout the seed does not draw (kiva) gets
+  // k = seed - 1, so that each of its seeds is a run of its own (other tasks and start nodes)
+  // rather than the first seed's run repeated, and its first seed's runs stay as they were.
+  std::uint64_t task_stream = 0;
 };
 // Generated plants + the repo's; with `families` only the plants of those families ("repo": the
 // repo's plants), which the caller has checked are names of plant_families() or "repo".
@@ -126,9 +131,14 @@ struct LifelongBenchConfig {
   std::string plant_name;
   std::vector<std::string> solvers = {"exact", "sa-onehot", "greedy", "pibt"};
   std::vector<int> fleets = {20, 60, 100, 200, 400};
-  int steps = 501;
+  int steps = 500;
+  int seeds = 1;  // runs per solver and fleet: seeds simulation.seed, +1, ...; the table gives their means
   int stall_bound = 10;
-  nlohmann::json reference;  // {"name", "source", "steps", "rows": [{"agvs", "goals"}]}, or null
+  // {"name", "source", "steps", "rows": [{"agvs", "goals", "by_seed"}]}, or null. "by_seed" (optional):
+  // the reference's goals for its seeds 1, 2, ...; with seeds > 1 the ratio is our mean over
+  // its mean over as many of its seeds (its seeds are its own draws, not ours: only the means
+  // compare), else over "goals".
+  nlohmann::json reference;
   SimulationConfig simulation;  // seed, candidates, traffic; agvs and iterations are set per run
   SolverOptions solver_options;
 };

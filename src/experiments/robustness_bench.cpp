@@ -13,6 +13,7 @@
 #include "plant/generate.hpp"
 #include "util/files.hpp"
 #include "util/progress.hpp"
+#include "util/rng.hpp"
 #include "util/statistics.hpp"
 
 namespace agvroute {
@@ -94,6 +95,7 @@ std::vector<RobustnessPlant> robustness_plants(int seeds, bool quick, const std:
         RobustnessPlant p{fmt::format("{}-{}x{}-s{}", family, o.width, o.height, seed), family,
                           Plant::from_json(doc, doc["name"].get<std::string>()), {}};
         p.fleets = fleet_sizes(p.plant, quick);
+        if (!seed_draws_layout(family)) p.task_stream = static_cast<std::uint64_t>(seed - 1);
         plants.push_back(std::move(p));
         if (quick) break;  // one seed per size
       }
@@ -129,7 +131,7 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
   for (const RobustnessPlant& p : config.plants) total += static_cast<int>(p.fleets.size() * to_run.size());
   fmt::print(out,
              "{} plants, {} runs per solver, {} periods of {} steps (then up to {} more while a deadlock they detected "
-             "is open; tasks and stalls count the {} periods), task seed {}, annealers {} reads per period\n\n",
+             "is open; tasks and stalls count the {} periods), task seed {} (kiva: a stream derived from it per seed), annealers {} reads per period\n\n",
              config.plants.size(), total / static_cast<int>(to_run.size()), config.simulation.iterations,
              config.simulation.candidates.horizon, config.simulation.settle_periods, config.simulation.iterations,
              config.simulation.seed, config.solver_options.reads);
@@ -145,6 +147,7 @@ void run_robustness_bench(const RobustnessBenchConfig& config, std::FILE* out) {
           auto controller = make_controller(name, config.solver_options);
           SimulationConfig run = config.simulation;
           run.agvs = agvs;
+          if (p.task_stream > 0) run.seed = derive_seed(run.seed, p.task_stream);
           RunRow row{p.name, p.family, name, agvs, simulate(p.plant, *controller, run)};
           row.detour = lifelong_stats(p.plant, distances, row.result, run.iterations * run.candidates.horizon).detour;
           row.result.positions.clear();

@@ -314,6 +314,7 @@ struct Family {
   void (*build)(PlantBuilder&, const GenerateOptions&, Rng&);
   int width, height, spacing, stations;  // defaults
   int min_width, min_height, min_spacing;
+  bool seeded = true;  // the seed draws the layout (kiva: the sizes alone fix it)
 };
 
 const std::vector<Family>& families() {
@@ -323,7 +324,7 @@ const std::vector<Family>& families() {
       {"fishbone", fishbone, 6, 3, 2, 0, 1, 1, 1},
       {"sorting", sorting, 6, 6, 3, 0, 2, 3, 3},
       {"random", random_mix, 5, 5, 3, 12, 2, 2, 2},
-      {"kiva", kiva, 3, 8, 10, 0, 1, 1, 1},
+      {"kiva", kiva, 3, 8, 10, 0, 1, 1, 1, false},
   };
   return table;
 }
@@ -347,6 +348,8 @@ std::vector<std::string> plant_families() {
   for (const Family& f : families()) names.push_back(f.name);
   return names;
 }
+
+bool seed_draws_layout(const std::string& family) { return family_of(family).seeded; }
 
 GenerateOptions checked_generate_options(GenerateOptions o) {
   const Family& f = family_of(o.family);

@@ -58,6 +58,11 @@ struct GenerateOptions {
 
 std::vector<std::string> plant_families();  // in the order above
 
+// Whether the seed draws the family's layout: false for kiva, whose sizes alone fix it (its
+// seeds differ in name only), so that a benchmark over seeds must vary something else there.
+// InputError (--family) for an unknown family.
+bool seed_draws_layout(const std::string& family);
+
 // Checks the options (InputError naming the flag: --family, --width, ...) and fills in the
 // family's defaults; call before generating anything.
 GenerateOptions checked_generate_options(GenerateOptions options);

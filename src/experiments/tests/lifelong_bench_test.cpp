@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <string>
 
@@ -78,5 +81,70 @@ TEST(LifelongBench, PrintsEachRunAgainstTheReference) {
   std::fclose(out);
   EXPECT_NE(text.find("| vs REF |"), std::string::npos) << text;
   EXPECT_NE(text.find("| greedy | 1 |"), std::string::npos) << text;
-  EXPECT_NE(text.find("| 0.00 |"), std::string::npos) << text;  // a few goals against 100,000
+  EXPECT_NE(text.find("| 0.000 |"), std::string::npos) << text;  // a few goals against 100,000
+}
+
+namespace {
+
+std::string lifelong_table(experiments::LifelongBenchConfig config) {
+  std::FILE* out = std::tmpfile();
+  experiments::run_lifelong_bench(config, out);
+  const std::string text = read_all(out);
+  std::fclose(out);
+  return text;
+}
+
+// The goals cell of the table's greedy row.
+int greedy_goals(const std::string& text) {
+  const std::string row = "| greedy | 2 | ";
+  const std::size_t at = text.find(row);
+  return at == std::string::npos ? -1 : std::stoi(text.substr(at + row.size()));
+}
+
+experiments::LifelongBenchConfig two_agvs_on_the_kiva_map() {
+  experiments::LifelongBenchConfig config;
+  config.plant = testkit::kiva_map();
+  config.plant_name = "kiva";
+  config.solvers = {"greedy"};
+  config.fleets = {2};
+  config.steps = 60;
+  return config;
+}
+
+}  // namespace
+
+// --seeds N: one run per seed, the table gives the mean and the range of the goals, and the
+// ratio is the mean over the reference's mean over its first N seeds ("by_seed").
+TEST(LifelongBench, SeedsGiveMeansAgainstTheReferencesMeanOverAsManySeeds) {
+  experiments::LifelongBenchConfig one = two_agvs_on_the_kiva_map();
+  one.simulation.seed = 1;
+  const int first = greedy_goals(lifelong_table(one));
+  one.simulation.seed = 2;
+  const int second = greedy_goals(lifelong_table(one));
+  ASSERT_GT(first, 0);
+  ASSERT_GT(second, 0);
+  ASSERT_NE(first, second);  // the seeds are different runs
+  experiments::LifelongBenchConfig both = two_agvs_on_the_kiva_map();
+  both.seeds = 2;
+  both.reference = nlohmann::json::parse(fmt::format(
+      R"({{"name": "REF", "steps": 60, "rows": [{{"agvs": 2, "goals": 1, "by_seed": [{}, {}, 100000]}}]}})", second, first));
+  const std::string text = lifelong_table(both);
+  EXPECT_NE(text.find("| goals (mean) | goals per seed, min–max |"), std::string::npos) << text;
+  EXPECT_NE(text.find(fmt::format("| greedy | 2 | {:.1f} | {}–{} | 1.000 |", (first + second) / 2.0,
+                                  std::min(first, second), std::max(first, second))),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("its first 2 seeds"), std::string::npos) << text;
+}
+
+// A reference counted over other steps gives no ratio: goals in 60 steps against goals in 500
+// say nothing.
+TEST(LifelongBench, NoRatioAgainstAReferenceOfOtherSteps) {
+  experiments::LifelongBenchConfig config = two_agvs_on_the_kiva_map();
+  config.reference = nlohmann::json::parse(R"({"name": "REF", "steps": 500, "rows": [{"agvs": 2, "goals": 40}]})");
+  const std::string text = lifelong_table(config);
+  const int goals = greedy_goals(text);
+  ASSERT_GT(goals, 0);
+  EXPECT_NE(text.find(fmt::format("| greedy | 2 | {} | - |", goals)), std::string::npos) << text;
+  EXPECT_NE(text.find("REF counts 500 steps"), std::string::npos) << text;
 }

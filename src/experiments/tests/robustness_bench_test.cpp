@@ -65,22 +65,31 @@ TEST(RobustnessBench, PrintsARowPerSolverAgainstPibt) {
 // The runs file gives every run's steps per shortest step (lifelong_stats' detour) beside
 // PIBT's on the same plant, fleet and tasks: whether a run below PIBT lost by its routing or by
 // the tasks it happened to get. No route is shorter than the shortest way: every figure >= 1.
-class RobustnessBenchRuns : public testkit::ScratchDirTest {};
+class RobustnessBenchRuns : public testkit::ScratchDirTest {
+ protected:
+  // Runs the benchmark with a runs file; the file's lines, its header first.
+  std::vector<std::string> runs_file(experiments::RobustnessBenchConfig config) {
+    config.runs_csv = (dir_ / "runs.csv").string();
+    std::FILE* out = std::tmpfile();
+    experiments::run_robustness_bench(config, out);
+    std::fclose(out);
+    std::istringstream csv(testkit::slurp(config.runs_csv));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(csv, line);) lines.push_back(line);
+    return lines;
+  }
+};
 
 TEST_F(RobustnessBenchRuns, TheRunsFileGivesStepsPerShortestStepBesidePibts) {
-  experiments::RobustnessBenchConfig config = two_plants_greedy(40);
-  config.runs_csv = (dir_ / "runs.csv").string();
-  std::FILE* out = std::tmpfile();
-  experiments::run_robustness_bench(config, out);
-  std::fclose(out);
-  std::istringstream csv(testkit::slurp(config.runs_csv));
-  std::string line;
-  std::getline(csv, line);
-  EXPECT_NE(line.find(",steps_per_shortest,pibt_steps_per_shortest,max_no_progress_periods"), std::string::npos) << line;
+  const std::vector<std::string> lines = runs_file(two_plants_greedy(40));
+  ASSERT_FALSE(lines.empty());
+  EXPECT_NE(lines.front().find(",steps_per_shortest,pibt_steps_per_shortest,max_no_progress_periods"), std::string::npos)
+      << lines.front();
   std::map<std::string, double> pibt;  // plant -> PIBT's own figure
   std::vector<std::pair<std::string, double>> greedy_pibt;
   int rows = 0;
-  while (std::getline(csv, line)) {
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const std::string& line = lines[k];
     std::vector<std::string> cells;
     for (std::stringstream s(line); std::getline(s, cells.emplace_back(), ',');) {}
     cells.pop_back();
@@ -99,4 +108,28 @@ TEST_F(RobustnessBenchRuns, TheRunsFileGivesStepsPerShortestStepBesidePibts) {
   }
   EXPECT_EQ(rows, 4);
   for (const auto& [plant, reference] : greedy_pibt) EXPECT_EQ(pibt.at(plant), reference) << plant;
+}
+
+// kiva's seeds give the same layout (its sizes fix it), so each of its seeds draws its own
+// tasks and start nodes (RobustnessPlant::task_stream): three seeds are three runs, not one
+// repeated. The first seed keeps the benchmark's task seed; the seeded families all do.
+TEST_F(RobustnessBenchRuns, EachKivaSeedIsARunOfItsOwn) {
+  for (const auto& p : experiments::robustness_plants(3, false, {"grid", "fishbone"})) EXPECT_EQ(p.task_stream, 0u) << p.name;
+  experiments::RobustnessBenchConfig config;
+  for (const auto& p : experiments::robustness_plants(3, false, {"kiva"}))
+    if (p.name.rfind("kiva-1x2-", 0) == 0) config.plants.push_back(p);
+  ASSERT_EQ(config.plants.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(config.plants[k].task_stream, k) << config.plants[k].name;
+  for (auto& p : config.plants) p.fleets = {p.fleets.front()};
+  config.solvers = {"greedy"};
+  config.simulation.iterations = 30;
+  std::map<std::string, std::string> greedy;  // plant -> the rest of its greedy row
+  for (const std::string& line : runs_file(config)) {
+    const std::size_t at = line.find(",greedy,");
+    if (at != std::string::npos) greedy[line.substr(0, line.find(','))] = line.substr(at);
+  }
+  ASSERT_EQ(greedy.size(), 3u);
+  EXPECT_NE(greedy["kiva-1x2-s1"], greedy["kiva-1x2-s2"]);
+  EXPECT_NE(greedy["kiva-1x2-s2"], greedy["kiva-1x2-s3"]);
+  EXPECT_NE(greedy["kiva-1x2-s1"], greedy["kiva-1x2-s3"]);
 }

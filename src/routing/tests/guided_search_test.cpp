@@ -222,7 +222,9 @@ TEST(WeightedRow, AtMostAndLowerBoundAnswerWithoutSettlingTheRow) {
         const long exact = reference.at(v);
         const long lower = row.lower_bound(v);
         ASSERT_LE(lower, exact) << "seed " << seed << " round " << round << " node " << v;
-        if (row.known(v)) ASSERT_EQ(lower, exact);
+        if (row.known(v)) {
+          ASSERT_EQ(lower, exact);
+        }
         partial += !row.known(v);
         const long limit = static_cast<long>(rng.below(60));
         const long got = row.at_most(v, limit);
