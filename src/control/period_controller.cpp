@@ -65,10 +65,8 @@ void PeriodController::start(const Plant& plant, const DistanceTable& distances,
                                                        traffic.corridor_flow_contested ? traffic.corridor_flow_memory : 0,
                                                        traffic.corridor_flow_contests, traffic.corridor_flow_only_ways));
   }
-  // Congestion prices need the full route search: every AGV's d* becomes a search of its own
-  // (docs/bench/scale.md, "Congestion prices"), which the windowed search is there to avoid.
-  const bool full_search = effective_route_search(setup.candidates.route_search, n, plant.num_nodes()) != RouteSearch::windowed;
-  if (traffic.congestion_price > 0 && full_search)
+  if (congestion_prices_run(traffic.congestion_price, setup.candidates.objective,
+                            effective_route_search(setup.candidates.route_search, n, plant.num_nodes())))
     policies_.push_back(std::make_unique<CongestionPricing>(
         traffic.congestion_price, traffic.congestion_lookahead > 0 ? traffic.congestion_lookahead : horizon,
         traffic.congestion_cap));

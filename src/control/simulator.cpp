@@ -8,6 +8,7 @@
 #include "control/checker.hpp"
 #include "control/deadlock.hpp"
 #include "control/period_controller.hpp"
+#include "control/policies/congestion_pricing.hpp"
 #include "control/world.hpp"
 #include "control/seed_streams.hpp"
 #include "solvers/greedy.hpp"
@@ -212,10 +213,9 @@ nlohmann::json summary_json(const SimulationResult& r) {
       {"corridor_flow_memory", t.corridor_flow_memory},
       {"corridor_flow_contests", t.corridor_flow_contests},
       {"corridor_flow_only_ways", t.corridor_flow_only_ways},
-      // The prices need the deadlock-aware objective and the full route search
-      // (control/period_controller.cpp): 0 where they did not run.
+      // 0 where the prices did not run (control/policies/congestion_pricing.hpp).
       {"congestion_price",
-       c.route_search == RouteSearch::windowed || c.objective == Objective::paper ? 0.0 : t.congestion_price},
+       congestion_prices_run(t.congestion_price, c.objective, c.route_search) ? t.congestion_price : 0.0},
       {"congestion_lookahead", t.congestion_lookahead > 0 ? t.congestion_lookahead : c.horizon},
       {"congestion_cap", t.congestion_cap},
       {"dead_end_stack", t.dead_end_stack},

@@ -17,8 +17,17 @@
 #include <vector>
 
 #include "control/traffic_policy.hpp"
+#include "routing/candidates.hpp"
 
 namespace agvroute {
+
+// Whether the prices run: a price above 0, the deadlock-aware objective (the paper's runs no
+// traffic policy) and the full route search (`search` as effective_route_search resolved it):
+// with prices every AGV's d* becomes a search of its own, which the windowed search is there
+// to avoid (docs/bench/scale.md, "Congestion prices"). The controller and summary.json ask this.
+inline bool congestion_prices_run(double price, Objective objective, RouteSearch search) {
+  return price > 0 && objective == Objective::deadlock_aware && search != RouteSearch::windowed;
+}
 
 class CongestionPricing final : public TrafficPolicy {
  public:
