@@ -66,8 +66,7 @@ void run_lifelong(LifelongFlags flags) {
       fail_input(flags.reference_file, "steps: a whole number of steps, at least 1");
     bool good = doc.is_object() && doc.contains("rows") && doc["rows"].is_array();
     if (good)
-      for (const auto& row : doc["rows"])
-      {
+      for (const auto& row : doc["rows"]) {
         good = good && row.is_object() && row.contains("agvs") && row["agvs"].is_number_integer() &&
                row.contains("goals") && row["goals"].is_number_integer();
         if (good && row.contains("by_seed")) {
