@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <numeric>
 
 #include <fmt/format.h>
 
@@ -85,7 +86,7 @@ double reference_goals(const nlohmann::json& reference, int agvs, int seeds, int
   return 0;
 }
 
-// One solver and fleet over the seeds: means, and the worst of the stalls.
+// One solver and fleet over the seeds: sums (the table divides by the seeds) and the worst stall.
 struct SeedTally {
   std::vector<int> goals;
   double tasks = 0, detour = 0, working = 0, ms_per_period = 0;
@@ -151,9 +152,8 @@ void run_lifelong_bench(const LifelongBenchConfig& config, std::FILE* out) {
         tally.deadlocks_resolved += result.deadlocks_resolved;
         tally.collisions += result.collisions;
       }
-      double goals = 0;
-      for (int g : tally.goals) goals += g;
-      goals /= seeds;
+      const double goals = std::accumulate(tally.goals.begin(), tally.goals.end(), 0.0) / seeds;
+      const auto [fewest, most] = std::minmax_element(tally.goals.begin(), tally.goals.end());
       int used = 0;
       const double ref = comparable ? reference_goals(config.reference, agvs, seeds, used) : 0;
       if (ref > 0) reference_seeds_used = std::max(reference_seeds_used, used);
@@ -162,8 +162,7 @@ void run_lifelong_bench(const LifelongBenchConfig& config, std::FILE* out) {
                                                                        : fmt::format("{}", tally.worst_stall);
       const std::string goal_cells =
           seeds == 1 ? fmt::format("{}", tally.goals.front())
-                     : fmt::format("{:.1f} | {}–{}", goals, *std::min_element(tally.goals.begin(), tally.goals.end()),
-                                   *std::max_element(tally.goals.begin(), tally.goals.end()));
+                     : fmt::format("{:.1f} | {}–{}", goals, *fewest, *most);
       const std::string tasks = seeds == 1 ? fmt::format("{:.0f}", tally.tasks) : fmt::format("{:.1f}", tally.tasks / seeds);
       fmt::print(out, "| {} | {} | {} | {} | {} | {:.2f} | {:.1f} % | {} | {}/{} | {} | {:.0f} |\n", name, agvs, goal_cells,
                  versus, tasks, tally.detour / seeds, 100 * tally.working / seeds, stall,
