@@ -79,6 +79,10 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
   cmd.add_option("--congestion-cap", config.traffic.congestion_cap,
                  "--congestion-price: an arc's price in arcs at most")
       ->capture_default_str()->check(whole_number(1, 1'000'000));
+  cmd.add_option("--congestion-steerable-only", config.traffic.congestion_steerable_only,
+                 "--congestion-price: price only arcs a price can steer anyone off (not a dead end's, nor a "
+                 "corridor's in a direction without a way round; control/policies/steerable_arcs.hpp); false: every arc")
+      ->capture_default_str();
   cmd.add_option("--dead-end-stack", config.traffic.dead_end_stack,
                  "deadlock-aware: a dead end takes a further AGV when all inside are deeper in than it must go "
                  "(false: one AGV at a time)")

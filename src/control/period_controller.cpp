@@ -69,7 +69,7 @@ void PeriodController::start(const Plant& plant, const DistanceTable& distances,
                             effective_route_search(setup.candidates.route_search, n, plant.num_nodes())))
     policies_.push_back(std::make_unique<CongestionPricing>(
         traffic.congestion_price, traffic.congestion_lookahead > 0 ? traffic.congestion_lookahead : horizon,
-        traffic.congestion_cap));
+        traffic.congestion_cap, traffic.congestion_steerable_only));
   if (traffic.sidings)
     policies_.push_back(
         std::make_unique<YieldRule>(n, horizon, corridors_ ? &*corridors_ : nullptr, traffic.yield_periods));

@@ -218,6 +218,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
        congestion_prices_run(t.congestion_price, c.objective, c.route_search) ? t.congestion_price : 0.0},
       {"congestion_lookahead", t.congestion_lookahead > 0 ? t.congestion_lookahead : c.horizon},
       {"congestion_cap", t.congestion_cap},
+      {"congestion_steerable_only", t.congestion_steerable_only},
       {"dead_end_stack", t.dead_end_stack},
       {"sidings", t.sidings},
       {"rescue_after", t.rescue_after},

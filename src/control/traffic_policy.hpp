@@ -43,6 +43,9 @@ struct TrafficPolicyOptions {
   double congestion_price = 1;
   int congestion_lookahead = 0;
   int congestion_cap = 20;
+  // Only arcs a price can steer anyone off (control/policies/steerable_arcs.hpp): none of a dead
+  // end's, nor of a corridor's direction without a way round; false: every arc.
+  bool congestion_steerable_only = true;
   bool dead_end_stack = true;  // a dead end takes AGVs last in, first out (false: one at a time)
   bool sidings = true;         // the yield rule: who gives way in a head-on meeting, and sidings
   int closed_arc_cost = 0;     // d* surcharge of an arc closed for now; 0 = automatic: 2 * horizon

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/policies/steerable_arcs.hpp"
+
 namespace agvroute {
 
 std::vector<RouteRestrictions::ClosedArc> CongestionPricing::prices(const FleetSnapshot& fleet) const {
@@ -17,10 +19,14 @@ std::vector<RouteRestrictions::ClosedArc> CongestionPricing::prices(const FleetS
       if (a >= 0) ++heading[a];
     }
   }
+  if (steerable_only_ && plant_ != &plant) {
+    steerable_ = steerable_arcs(plant);
+    plant_ = &plant;
+  }
   std::vector<RouteRestrictions::ClosedArc> priced;
   for (int a = 0; a < plant.num_arcs(); ++a) {
     const int back = plant.arc_between(plant.arc(a).to, plant.arc(a).from);
-    if (back < 0 || heading[back] == 0) continue;
+    if (back < 0 || heading[back] == 0 || (steerable_only_ && !steerable_[a])) continue;
     const long price = std::min<long>(cap_, std::lround(price_ * heading[back]));
     if (price > 0) priced.push_back({a, price});
   }

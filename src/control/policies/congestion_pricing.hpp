@@ -12,7 +12,9 @@
 // its route searches, in d* and for the priced arcs its route takes within the period. Every AGV
 // gets the same prices (its own path never runs against itself); they are extra costs, not
 // closures: a route may take a priced arc, and pays its price (routing/route_restrictions.hpp,
-// priced_arcs).
+// priced_arcs). With `steerable_only` (the default), only arcs a price can steer anyone off are
+// priced (control/policies/steerable_arcs.hpp): not a dead end's, nor those of a corridor's
+// direction that has no way round.
 #include <memory>
 #include <vector>
 
@@ -31,7 +33,8 @@ inline bool congestion_prices_run(double price, Objective objective, RouteSearch
 
 class CongestionPricing final : public TrafficPolicy {
  public:
-  CongestionPricing(double price, int lookahead, int cap) : price_(price), lookahead_(lookahead), cap_(cap) {}
+  CongestionPricing(double price, int lookahead, int cap, bool steerable_only = true)
+      : price_(price), lookahead_(lookahead), cap_(cap), steerable_only_(steerable_only) {}
   void apply(const FleetSnapshot& fleet, TrafficDecisions& decisions) override;
 
   // The prices of one snapshot: every arc with opposing traffic and its price, by arc index.
@@ -40,6 +43,9 @@ class CongestionPricing final : public TrafficPolicy {
  private:
   double price_;
   int lookahead_, cap_;
+  bool steerable_only_;
+  mutable const Plant* plant_ = nullptr;  // the plant steerable_ was worked out for
+  mutable std::vector<bool> steerable_;
 };
 
 }  // namespace agvroute

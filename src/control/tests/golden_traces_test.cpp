@@ -18,7 +18,9 @@
 // where the jam rescue began to lead AGVs that get no closer to their goals (greedy on the two
 // two-way plants, exact on the mixed one; greedy's livelock on the two-way warehouse, 81 tasks,
 // is gone), and where PIBT's suggested paths began to follow the fleet's clock and ties to go to
-// them on one-way roads (greedy, exact and sa-onehot, all three); a change of any AGV's position,
+// them on one-way roads (greedy, exact and sa-onehot, all three), and where the congestion
+// prices left the arcs they cannot steer anyone off (control/policies/steerable_arcs.hpp:
+// sa-onehot on the two two-way plants); a change of any AGV's position,
 // task or event in any step changes them. When a change of
 // behaviour is intended, rerun with AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and
 // say why in the commit.
@@ -87,11 +89,11 @@ INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
                              Golden{"default", "pibt", 0x450141ea150cd9d4ull}  /* 311 tasks */,
                              Golden{"warehouse-two-way", "greedy", 0xf9c4ba1cf4477359ull}  /* 218 tasks */,
                              Golden{"warehouse-two-way", "exact", 0x630d7f8bcd0a6f8cull}  /* 230 tasks */,
-                             Golden{"warehouse-two-way", "sa-onehot", 0x9da2e5dddffa6ffeull}  /* 232 tasks */,
+                             Golden{"warehouse-two-way", "sa-onehot", 0x0bdad30dff925d0aull}  /* 238 tasks */,
                              Golden{"warehouse-two-way", "pibt", 0x051e6c7f5c5cc8b7ull}  /* 19 tasks */,
                              Golden{"mixed", "greedy", 0xa614163843b143f7ull}  /* 213 tasks */,
                              Golden{"mixed", "exact", 0x8accf3160f753f52ull}  /* 225 tasks */,
-                             Golden{"mixed", "sa-onehot", 0xed3217657ba547acull}  /* 222 tasks */,
+                             Golden{"mixed", "sa-onehot", 0xf03199a7fd0ded36ull}  /* 231 tasks */,
                              Golden{"mixed", "pibt", 0xe10543bd3f00f3a6ull}  /* 2 tasks */),
                          [](const auto& info) {
                            std::string name = std::string(info.param.plant) + "_" + info.param.solver;
