@@ -68,7 +68,7 @@ void PeriodController::start(const Plant& plant, const DistanceTable& distances,
   if (congestion_prices_run(traffic.congestion_price, setup.candidates.objective,
                             effective_route_search(setup.candidates.route_search, n, plant.num_nodes())))
     policies_.push_back(std::make_unique<CongestionPricing>(
-        traffic.congestion_price, traffic.congestion_lookahead > 0 ? traffic.congestion_lookahead : horizon,
+        plant, traffic.congestion_price, traffic.congestion_lookahead > 0 ? traffic.congestion_lookahead : horizon,
         traffic.congestion_cap, traffic.congestion_steerable_only));
   if (traffic.sidings)
     policies_.push_back(

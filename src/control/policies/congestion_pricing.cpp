@@ -7,6 +7,12 @@
 
 namespace agvroute {
 
+CongestionPricing::CongestionPricing(const Plant& plant, double price, int lookahead, int cap, bool steerable_only)
+    : price_(price),
+      lookahead_(lookahead),
+      cap_(cap),
+      steerable_(steerable_only ? steerable_arcs(plant) : std::vector<bool>(plant.num_arcs(), true)) {}
+
 std::vector<RouteRestrictions::ClosedArc> CongestionPricing::prices(const FleetSnapshot& fleet) const {
   const Plant& plant = fleet.plant();
   std::vector<int> heading(plant.num_arcs(), 0);  // AGVs whose next `lookahead` arcs take the arc
@@ -19,14 +25,10 @@ std::vector<RouteRestrictions::ClosedArc> CongestionPricing::prices(const FleetS
       if (a >= 0) ++heading[a];
     }
   }
-  if (steerable_only_ && plant_ != &plant) {
-    steerable_ = steerable_arcs(plant);
-    plant_ = &plant;
-  }
   std::vector<RouteRestrictions::ClosedArc> priced;
   for (int a = 0; a < plant.num_arcs(); ++a) {
     const int back = plant.arc_between(plant.arc(a).to, plant.arc(a).from);
-    if (back < 0 || heading[back] == 0 || (steerable_only_ && !steerable_[a])) continue;
+    if (back < 0 || heading[back] == 0 || !steerable_[a]) continue;
     const long price = std::min<long>(cap_, std::lround(price_ * heading[back]));
     if (price > 0) priced.push_back({a, price});
   }

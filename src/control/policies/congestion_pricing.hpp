@@ -33,8 +33,8 @@ inline bool congestion_prices_run(double price, Objective objective, RouteSearch
 
 class CongestionPricing final : public TrafficPolicy {
  public:
-  CongestionPricing(double price, int lookahead, int cap, bool steerable_only = true)
-      : price_(price), lookahead_(lookahead), cap_(cap), steerable_only_(steerable_only) {}
+  // `plant`: the plant it prices, whose steerable arcs it works out once.
+  CongestionPricing(const Plant& plant, double price, int lookahead, int cap, bool steerable_only = true);
   void apply(const FleetSnapshot& fleet, TrafficDecisions& decisions) override;
 
   // The prices of one snapshot: every arc with opposing traffic and its price, by arc index.
@@ -43,9 +43,7 @@ class CongestionPricing final : public TrafficPolicy {
  private:
   double price_;
   int lookahead_, cap_;
-  bool steerable_only_;
-  mutable const Plant* plant_ = nullptr;  // the plant steerable_ was worked out for
-  mutable std::vector<bool> steerable_;
+  std::vector<bool> steerable_;  // per arc (control/policies/steerable_arcs.hpp); all true without steerable_only
 };
 
 }  // namespace agvroute

@@ -33,7 +33,7 @@ TEST(CongestionPricing, PricesTheArcsAgainstTheComingTraffic) {
   const DistanceTable distances(plant);
   // AGV 1 comes west along row 0 from (3, 0) to (0, 0); AGV 0 is idle.
   const FleetSnapshot fleet = fleet_of(plant, distances, {{0}, {3, 0}});
-  const auto prices = CongestionPricing(1, 3, 20).prices(fleet);
+  const auto prices = CongestionPricing(plant, 1, 3, 20).prices(fleet);
   std::vector<int> priced;
   for (const auto& p : prices) {
     EXPECT_EQ(p.surcharge, 1);
@@ -46,12 +46,12 @@ TEST(CongestionPricing, PricesTheArcsAgainstTheComingTraffic) {
   std::sort(against.begin(), against.end());
   EXPECT_EQ(priced, against);
   // Only the first `lookahead` arcs count: with 1, only the arc against its next move.
-  const auto near = CongestionPricing(1, 1, 20).prices(fleet);
+  const auto near = CongestionPricing(plant, 1, 1, 20).prices(fleet);
   ASSERT_EQ(near.size(), 1u);
   EXPECT_EQ(near[0].arc, plant.arc_between(plant.index_of(2), plant.index_of(3)));
   // Twice the price, at most the cap.
-  EXPECT_EQ(CongestionPricing(2, 3, 20).prices(fleet)[0].surcharge, 2);
-  EXPECT_EQ(CongestionPricing(5, 3, 3).prices(fleet)[0].surcharge, 3);
+  EXPECT_EQ(CongestionPricing(plant, 2, 3, 20).prices(fleet)[0].surcharge, 2);
+  EXPECT_EQ(CongestionPricing(plant, 5, 3, 3).prices(fleet)[0].surcharge, 3);
 }
 
 // The first node (id) of AGV 0's cheapest route.
@@ -76,7 +76,7 @@ TEST(CongestionPricing, TheCheapestRouteGoesRoundTheComingTraffic) {
     EXPECT_EQ(cheapest_first_move(problem), 1);  // straight on, into AGV 1
   }
   TrafficDecisions decisions(2);
-  CongestionPricing(1, 3, 20).apply(fleet, decisions);
+  CongestionPricing(plant, 1, 3, 20).apply(fleet, decisions);
   ASSERT_TRUE(decisions.restrictions[0].priced_arcs);
   const RoutingProblem problem = build_problem(plant, distances, testing::plan_states(fleet, decisions), options);
   EXPECT_EQ(cheapest_first_move(problem), 10);  // up to row 1 and round

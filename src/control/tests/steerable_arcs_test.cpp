@@ -64,14 +64,14 @@ TEST(SteerableArcs, PricesOnlyWhereTheyCanSendSomeoneRound) {
   // AGV 0 comes west along the spine (3 -> 0, bound for the spur's tip): the arcs east against
   // it have no way round, so no price; with every arc priced they get one.
   const FleetSnapshot west = fleet_of(plant, distances, {{3, 9}});
-  EXPECT_TRUE(CongestionPricing(1, 3, 20).prices(west).empty());
-  EXPECT_EQ(priced(CongestionPricing(1, 3, 20, /*steerable_only=*/false).prices(west)),
+  EXPECT_TRUE(CongestionPricing(plant, 1, 3, 20).prices(west).empty());
+  EXPECT_EQ(priced(CongestionPricing(plant, 1, 3, 20, /*steerable_only=*/false).prices(west)),
             sorted({arc(0, 1), arc(1, 2), arc(2, 3)}));
   // AGV 0 goes east (0 -> 3): the arcs west against it have the return as a way round, priced either way.
   const FleetSnapshot east = fleet_of(plant, distances, {{0, 3}});
   const std::vector<int> against_east = sorted({arc(3, 2), arc(2, 1), arc(1, 0)});
-  EXPECT_EQ(priced(CongestionPricing(1, 3, 20).prices(east)), against_east);
-  EXPECT_EQ(priced(CongestionPricing(1, 3, 20, false).prices(east)), against_east);
+  EXPECT_EQ(priced(CongestionPricing(plant, 1, 3, 20).prices(east)), against_east);
+  EXPECT_EQ(priced(CongestionPricing(plant, 1, 3, 20, false).prices(east)), against_east);
 }
 
 }  // namespace
