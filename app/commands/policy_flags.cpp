@@ -127,10 +127,12 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
                     "first-come (a free AGV takes the next task) or assignment (free AGVs matched to the open tasks "
                     "by least distance, ties to the longest-waiting task; control/task_assignment.hpp)",
                     "first-come");
-  cmd.add_option("--task-swaps", config.task_swaps,
-                 "AGVs on their way to their pick-ups exchange tasks where that shortens both ways in sum "
-                 "(undoes crossings; control/task_swap.hpp)")
-      ->capture_default_str();
+  const std::string swaps_default = config.task_swaps ? (*config.task_swaps ? "true" : "false")
+                                                      : fmt::format("true up to {} AGVs, false above", kTaskSwapsUpTo);
+  cmd.add_option_function<bool>(
+      "--task-swaps", [&config](const bool& on) { config.task_swaps = on; },
+      "AGVs on their way to their pick-ups exchange tasks where that shortens both ways in sum (undoes crossings; "
+      "control/task_swap.hpp); never under --objective paper. Default: " + swaps_default);
   cmd.add_option("--dispatch-lookahead", config.dispatch_lookahead,
                  "assignment: open tasks in the window beyond one per AGV asking")
       ->capture_default_str()->check(whole_number(0, 10'000));

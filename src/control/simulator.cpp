@@ -61,6 +61,11 @@ ControllerSetup controller_setup(const SimulationConfig& config) {
 
 }  // namespace
 
+bool effective_task_swaps(const SimulationConfig& config) {
+  if (config.candidates.objective != Objective::deadlock_aware) return false;
+  return config.task_swaps.value_or(config.agvs <= kTaskSwapsUpTo);
+}
+
 SimulationResult simulate(const Plant& plant, Controller& controller, const SimulationConfig& given,
                           const ProgressCallback& progress) {
   check_config(given);
@@ -70,6 +75,7 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
   config.candidates.max_waits = effective_max_waits(config.candidates, controller);
   config.candidates.route_search = effective_route_search(config.candidates.route_search, config.agvs, plant.num_nodes());
   config.replan_every = effective_replan_every(config.replan_every, config.candidates, config.agvs, controller);
+  config.task_swaps = effective_task_swaps(config);
   for (const BlockedWindow& w : person_windows(given.faults, plant, given.iterations * given.candidates.horizon,
                                                derive_seed(given.seed, seed_stream::people), 1.0 / given.speed_mps))
     config.faults.blocked.push_back(w);
@@ -231,7 +237,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
       {"deadlock_wait", r.config.deadlock_wait},
       {"dispatch", r.config.dispatch == TaskDispatch::assignment ? "assignment" : "first-come"},
       {"dispatch_lookahead", r.config.dispatch_lookahead},
-      {"task_swaps", r.config.task_swaps},
+      {"task_swaps", r.config.task_swaps.value_or(false)},
       {"replan_every", r.config.replan_every},
       {"component_fallback", r.config.component_fallback},
       {"speed_mps", r.config.speed_mps}};

@@ -38,8 +38,10 @@ struct SimulationConfig {
   TaskDispatch dispatch = TaskDispatch::first_come;  // control/tasks.hpp
   int dispatch_lookahead = 4;  // assignment: open tasks in the window beyond one per AGV asking
   // AGVs on their way to their pick-ups exchange tasks when that shortens both ways in sum
-  // (control/task_swap.hpp); off by default.
-  bool task_swaps = false;
+  // (control/task_swap.hpp). Unset (the default): on up to kTaskSwapsUpTo AGVs (a pass can look
+  // at every pair of them). Never under the paper's objective, whose tasks go first come as
+  // drawn. simulate() settles it (effective_task_swaps), and the summary says which.
+  std::optional<bool> task_swaps;
   // After the `iterations` measured periods, run up to this many more, until every deadlock
   // detected in the measured ones is resolved (a run's end otherwise cuts off the deadlocks
   // of its last periods). Tasks, stalls, working rate and deadlocks detected count the
@@ -58,6 +60,10 @@ struct SimulationConfig {
   // plan for the whole period, as the paper (its experiments set false).
   bool component_fallback = true;
 };
+
+// Fleets up to this many AGVs swap tasks unless told not to; above it only when asked.
+constexpr int kTaskSwapsUpTo = 2000;
+bool effective_task_swaps(const SimulationConfig& config);
 
 struct DeadlockMark {
   int period = 0;

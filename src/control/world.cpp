@@ -335,7 +335,7 @@ void World::arrive(int t) {
   }
   if (pool_) dispatch(t, free);
   else if (reserve_next_tasks_) reserve(t);
-  if (config_.task_swaps) swap_tasks(t);
+  if (config_.task_swaps.value_or(false)) swap_tasks(t);
 }
 
 // SimulationConfig::task_swaps (control/task_swap.hpp). A swap is in the trace as both tasks
@@ -344,13 +344,31 @@ void World::arrive(int t) {
 void World::swap_tasks(int t) {
   std::vector<int> who;
   std::vector<SwapCandidate> heading;
+  swap_watch_.resize(size());
   for (int i = 0; i < size(); ++i) {
     const AgvState& agv = fleet_[i];
-    if (!agv.task || agv.loaded || faults_.broken(i, t + 1)) continue;
+    SwapWatch& watch = swap_watch_[i];
+    if (!agv.task || agv.loaded || faults_.broken(i, t + 1)) {
+      watch.pickup = -1;
+      continue;
+    }
+    const int pickup = plant_.index_of(agv.task->pickup);
+    // Settled: the same pick-up as the last pass left it, and one arc closer to it since (an arc,
+    // not a manual move).
+    const bool settled = watch.pickup == pickup && distances_.distance(agv.node, pickup) == watch.distance - 1 &&
+                         plant_.arc_between(watch.node, agv.node) >= 0;
     who.push_back(i);
-    heading.push_back({agv.node, plant_.index_of(agv.task->pickup)});
+    heading.push_back({agv.node, pickup, settled});
   }
-  for (const auto& [a, b] : uncrossing_swaps(heading, distances_)) {
+  const std::vector<std::pair<int, int>> swaps = uncrossing_swaps(heading, distances_);
+  for (std::size_t k = 0; k < who.size(); ++k) {
+    const AgvState& agv = fleet_[who[k]];
+    const int pickup = plant_.index_of(agv.task->pickup);
+    swap_watch_[who[k]] = {agv.node, pickup, distances_.distance(agv.node, pickup)};
+  }
+  for (const auto& [a, b] : swaps) {
+    swap_watch_[who[a]].pickup = -1;  // exchanged: its pairs are looked at again next pass
+    swap_watch_[who[b]].pickup = -1;
     AgvState &x = fleet_[who[a]], &y = fleet_[who[b]];
     result_.events.push_back({t, who[a], "released", x.task->id});
     result_.events.push_back({t, who[b], "released", y.task->id});

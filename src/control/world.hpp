@@ -82,6 +82,12 @@ class World {
   void dispatch(int t, const std::vector<int>& free);
   void take(int t, int i, const Task& task);
   void swap_tasks(int t);
+  // What the last task-swap pass left of each AGV on its way to a pick-up (control/task_swap.hpp:
+  // its pairs need no look-up while it comes one arc closer each step). pickup -1: nothing known.
+  struct SwapWatch {
+    int node = 0, pickup = -1, distance = 0;
+  };
+  std::vector<SwapWatch> swap_watch_;
 
   const Plant& plant_;
   const DistanceTable& distances_;

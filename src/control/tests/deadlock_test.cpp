@@ -253,6 +253,7 @@ TEST(DeadlockAware, OnAOneWayPlantTheDeadlockAwareProblemIsThePapers) {
   config.traffic.pibt_candidates = false;
   config.candidates.max_waits = 0;  // exact's timed routes (routing/wait_variants.hpp) are the aware problem's too
   config.replan_every = 0;          // and so is planning every step (the paper's problem plans once a period)
+  config.task_swaps = false;        // and task swaps (the paper's tasks stay with whom they were handed to)
   const SimulationResult aware = simulate(Plant::default_plant(), *exact, config);
   EXPECT_EQ(paper.positions, aware.positions);
   EXPECT_GT(paper.completed_tasks, 0);

@@ -60,7 +60,7 @@ void expect_no_task_lost(const SimulationResult& result, const std::string& labe
     }
   }
   EXPECT_EQ(assigned, completed + released + static_cast<int>(holding.size())) << label;
-  EXPECT_EQ(released, result.faults.released_tasks) << label;
+  EXPECT_EQ(released, result.faults.released_tasks + 2 * result.task_swaps) << label;  // a swap releases two
 }
 
 TEST(Faults, RandomFaultMixesNeverCollideAndLoseNoTask) {

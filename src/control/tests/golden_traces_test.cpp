@@ -20,7 +20,8 @@
 // is gone), and where PIBT's suggested paths began to follow the fleet's clock and ties to go to
 // them on one-way roads (greedy, exact and sa-onehot, all three), and where the congestion
 // prices left the arcs they cannot steer anyone off (control/policies/steerable_arcs.hpp:
-// sa-onehot on the two two-way plants); a change of any AGV's position,
+// sa-onehot on the two two-way plants), and where task swaps became the default (control/
+// task_swap.hpp: every controller on all three plants, PIBT too); a change of any AGV's position,
 // task or event in any step changes them. When a change of
 // behaviour is intended, rerun with AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and
 // say why in the commit.
@@ -83,18 +84,18 @@ TEST_P(GoldenTraces, StepForStepAsRecorded) {
 
 INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
                          ::testing::Values(
-                             Golden{"default", "greedy", 0x06e4c589fd7cfe0bull}  /* 325 tasks */,
-                             Golden{"default", "exact", 0xabb5552e637661f7ull}  /* 317 tasks */,
-                             Golden{"default", "sa-onehot", 0x893143692c24c8b6ull}  /* 319 tasks */,
-                             Golden{"default", "pibt", 0x450141ea150cd9d4ull}  /* 311 tasks */,
-                             Golden{"warehouse-two-way", "greedy", 0xf9c4ba1cf4477359ull}  /* 218 tasks */,
-                             Golden{"warehouse-two-way", "exact", 0x630d7f8bcd0a6f8cull}  /* 230 tasks */,
-                             Golden{"warehouse-two-way", "sa-onehot", 0x0bdad30dff925d0aull}  /* 238 tasks */,
-                             Golden{"warehouse-two-way", "pibt", 0x051e6c7f5c5cc8b7ull}  /* 19 tasks */,
-                             Golden{"mixed", "greedy", 0xa614163843b143f7ull}  /* 213 tasks */,
-                             Golden{"mixed", "exact", 0x8accf3160f753f52ull}  /* 225 tasks */,
-                             Golden{"mixed", "sa-onehot", 0xf03199a7fd0ded36ull}  /* 231 tasks */,
-                             Golden{"mixed", "pibt", 0xe10543bd3f00f3a6ull}  /* 2 tasks */),
+                             Golden{"default", "greedy", 0xd47ee5ccde1763e6ull}  /* 431 tasks */,
+                             Golden{"default", "exact", 0xfe758cdb798c189dull}  /* 430 tasks */,
+                             Golden{"default", "sa-onehot", 0x4330f3a6488d3f74ull}  /* 428 tasks */,
+                             Golden{"default", "pibt", 0x984df21c7992b5deull}  /* 429 tasks */,
+                             Golden{"warehouse-two-way", "greedy", 0xb2aebef10c053213ull}  /* 301 tasks */,
+                             Golden{"warehouse-two-way", "exact", 0x932de6ebf843ad08ull}  /* 303 tasks */,
+                             Golden{"warehouse-two-way", "sa-onehot", 0x094a3184dbc98477ull}  /* 317 tasks */,
+                             Golden{"warehouse-two-way", "pibt", 0xa4672c7cd97d124dull}  /* 29 tasks */,
+                             Golden{"mixed", "greedy", 0xf909350176c77935ull}  /* 280 tasks */,
+                             Golden{"mixed", "exact", 0xae36ed72b5309a48ull}  /* 285 tasks */,
+                             Golden{"mixed", "sa-onehot", 0xf45fe0e2f3f31386ull}  /* 309 tasks */,
+                             Golden{"mixed", "pibt", 0x1d0b02620b18c930ull}  /* 5 tasks */),
                          [](const auto& info) {
                            std::string name = std::string(info.param.plant) + "_" + info.param.solver;
                            for (char& c : name)

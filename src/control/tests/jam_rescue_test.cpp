@@ -99,7 +99,8 @@ TEST(JamRescue, KeepsAFishboneRunFromStalling) {
   config.agvs = 10;
   config.iterations = 120;
   config.traffic.pibt_candidates = false;  // the rescue alone
-  config.traffic.congestion_price = 0;     // the jam as found (congestion prices shorten it)
+  config.traffic.congestion_price = 0;     // the jam as found (congestion prices shorten it,
+  config.task_swaps = false;               // and so do task swaps)
   SimulationConfig off = config;
   off.traffic.rescue_after = 0;
   const auto [with, without] = greedy_with_and_without(plant, config, off);
@@ -246,7 +247,8 @@ TEST(JamRescue, GetsALivelockedRunGoing) {
   config.agvs = 20;
   config.iterations = 200;
   config.seed = 3;
-  config.traffic.congestion_price = 0;  // the livelock as found: with congestion prices it does not arise
+  config.traffic.congestion_price = 0;  // the livelock as found: with congestion prices it does not arise,
+  config.task_swaps = false;            // nor with task swaps
   SimulationConfig off = config;
   off.traffic.rescue_no_progress = 0;
   const auto [with, without] = greedy_with_and_without(plant, config, off);

@@ -3,7 +3,9 @@
 
 #include "control/simulator.hpp"
 #include "control/task_swap.hpp"
+#include "plant/generate.hpp"
 #include "plant/plant.hpp"
+#include "util/rng.hpp"
 
 namespace agvroute {
 namespace {
@@ -100,6 +102,111 @@ TEST(TaskSwap, ALoneAgvRunsAsWithoutSwaps) {
   EXPECT_EQ(with.task_swaps, 0);
   EXPECT_GT(without.completed_tasks, 0);
   EXPECT_EQ(with.positions, without.positions);
+}
+
+}  // namespace
+}  // namespace agvroute
+
+namespace agvroute {
+namespace {
+
+// On by default up to kTaskSwapsUpTo AGVs (above, only when asked); the paper's objective
+// never swaps, whatever the flag: its tasks stay with the AGV they were handed to, as in the
+// paper, so its reproduction does not move.
+TEST(TaskSwap, OnByDefaultNeverUnderThePapersObjective) {
+  SimulationConfig config;
+  EXPECT_FALSE(config.task_swaps.has_value());
+  config.agvs = kTaskSwapsUpTo;
+  EXPECT_TRUE(effective_task_swaps(config));
+  config.agvs = kTaskSwapsUpTo + 1;
+  EXPECT_FALSE(effective_task_swaps(config));
+  config.task_swaps = true;
+  EXPECT_TRUE(effective_task_swaps(config));
+  config.task_swaps.reset();
+  config.agvs = 2;
+  config.iterations = 12;
+  config.start_nodes = {1, 5};
+  config.tasks = std::vector<Task>{{0, 6, 4}, {1, 0, 2}};
+  auto controller = make_controller("exact", {});
+  const SimulationResult aware = simulate(lane(), *controller, config);
+  EXPECT_EQ(aware.task_swaps, 1);
+  config.candidates.objective = Objective::paper;
+  config.task_swaps = true;  // asked for, and still none
+  const SimulationResult paper = simulate(lane(), *controller, config);
+  EXPECT_EQ(paper.task_swaps, 0);
+  EXPECT_EQ(summary_json(paper)["settings"]["task_swaps"], false);
+  EXPECT_EQ(summary_json(aware)["settings"]["task_swaps"], true);
+}
+
+}  // namespace
+}  // namespace agvroute
+
+namespace agvroute {
+namespace {
+
+// The pass that skips pairs of settled AGVs makes the exchanges of the pass that looks at every
+// pair: on random random-family plants, AGVs that come one arc closer to their pick-ups are
+// settled, the others (waited, stepped elsewhere, new task, exchanged last pass) are not.
+TEST(TaskSwap, SkippingSettledPairsMakesTheSameExchangesAsTheFullPass) {
+  int compared = 0, exchanges = 0, skipped_some = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    GenerateOptions o;
+    o.family = "random";
+    o.seed = seed;
+    o.width = 6;
+    o.height = 5;
+    const Plant plant = Plant::from_json(generate_plant(o), "random");
+    const DistanceTable distances(plant);
+    const auto& stations = plant.stations();
+    Rng rng(seed);
+    const int n = 12;
+    std::vector<SwapCandidate> state(n);
+    for (SwapCandidate& c : state) {
+      c.node = static_cast<int>(rng.below(plant.num_nodes()));
+      c.pickup = stations[rng.below(stations.size())];
+    }
+    std::vector<bool> exchanged(n, true);  // nothing known before the first pass
+    for (int step = 0; step < 40; ++step) {
+      std::vector<SwapCandidate> full = state;
+      for (SwapCandidate& c : full) c.settled = false;
+      const auto expected = uncrossing_swaps(full, distances);
+      const auto got = uncrossing_swaps(state, distances);
+      ASSERT_EQ(got, expected) << "seed " << seed << " step " << step;
+      ++compared;
+      exchanges += static_cast<int>(got.size());
+      skipped_some += std::count_if(state.begin(), state.end(), [](const SwapCandidate& c) { return c.settled; }) > 1;
+      std::fill(exchanged.begin(), exchanged.end(), false);
+      for (const auto& [a, b] : got) {
+        std::swap(state[a].pickup, state[b].pickup);
+        exchanged[a] = exchanged[b] = true;
+      }
+      // One step: mostly one arc closer; else wait, another arc, or a new pick-up.
+      for (int i = 0; i < n; ++i) {
+        SwapCandidate& c = state[i];
+        const int d = distances.distance(c.node, c.pickup);
+        const double r = rng.uniform();
+        bool closer = false;
+        if (d > 0 && r < 0.7) {
+          for (int arc : plant.out_arcs(c.node)) {
+            const int v = plant.arc(arc).to;
+            if (distances.distance(v, c.pickup) == d - 1) {
+              c.node = v;
+              closer = true;
+              break;
+            }
+          }
+        } else if (r < 0.8 && !plant.out_arcs(c.node).empty()) {
+          c.node = plant.arc(plant.out_arcs(c.node)[rng.below(plant.out_arcs(c.node).size())]).to;
+        } else if (r < 0.9) {
+          c.pickup = stations[rng.below(stations.size())];
+        }
+        c.settled = closer && !exchanged[i];
+      }
+    }
+  }
+  EXPECT_EQ(compared, 240);
+  EXPECT_GT(exchanges, 20);      // the passes do exchange
+  EXPECT_GT(skipped_some, 100);  // and most of them skip pairs
 }
 
 }  // namespace
