@@ -88,7 +88,9 @@ void add_bench_lifelong_command(CLI::App& app) {
   experiments::LifelongBenchConfig& c = flags->config;
   c.solver_options.reads = 20;
   SimulationConfig& sim = c.simulation;
-  sim.task_swaps = false;  // RHCR's agents keep the goals they are given: no swaps unless asked for
+  // RHCR's agents keep the goals they are given, in order: first come and no swaps unless asked for.
+  sim.task_swaps = false;
+  sim.dispatch = TaskDispatch::first_come;
   CLI::App* cmd = app.get_subcommand("bench")->add_subcommand(
       "lifelong", "goals reached in a number of steps per solver and fleet size, against RHCR-PBS on kiva.map");
   cmd->add_option("--plant", flags->plant_file, "plant or map file (default: RHCR's kiva.map, generated)")

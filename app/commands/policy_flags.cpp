@@ -123,12 +123,19 @@ void add_policy_options(CLI::App& cmd, SimulationConfig& config) {
                  "periods of waiting on a chain into a cycle or a parked AGV that count as a deadlock")
       ->capture_default_str()->check(whole_number(1, 1'000'000));
   add_choice_option(cmd, "--dispatch", config.dispatch,
-                    {{"first-come", TaskDispatch::first_come}, {"assignment", TaskDispatch::assignment}},
-                    "first-come (a free AGV takes the next task) or assignment (free AGVs matched to the open tasks "
-                    "by least distance, ties to the longest-waiting task; control/task_assignment.hpp)",
-                    "first-come");
+                    {{"auto", TaskDispatch::automatic},
+                     {"first-come", TaskDispatch::first_come},
+                     {"assignment", TaskDispatch::assignment}},
+                    fmt::format("first-come (a free AGV takes the next task), assignment (free AGVs matched to the "
+                                "open tasks by least distance, ties to the longest-waiting task; "
+                                "control/task_assignment.hpp) or auto (assignment up to {} AGVs, first-come above "
+                                "and under --objective paper)",
+                                kFleetDispatchUpTo),
+                    config.dispatch == TaskDispatch::first_come   ? "first-come"
+                    : config.dispatch == TaskDispatch::assignment ? "assignment"
+                                                                  : "auto");
   const std::string swaps_default = config.task_swaps ? (*config.task_swaps ? "true" : "false")
-                                                      : fmt::format("true up to {} AGVs, false above", kTaskSwapsUpTo);
+                                                      : fmt::format("true up to {} AGVs, false above", kFleetDispatchUpTo);
   cmd.add_option_function<bool>(
       "--task-swaps", [&config](const bool& on) { config.task_swaps = on; },
       "AGVs on their way to their pick-ups exchange tasks where that shortens both ways in sum (undoes crossings; "

@@ -63,7 +63,14 @@ ControllerSetup controller_setup(const SimulationConfig& config) {
 
 bool effective_task_swaps(const SimulationConfig& config) {
   if (config.candidates.objective != Objective::deadlock_aware) return false;
-  return config.task_swaps.value_or(config.agvs <= kTaskSwapsUpTo);
+  return config.task_swaps.value_or(config.agvs <= kFleetDispatchUpTo);
+}
+
+TaskDispatch effective_dispatch(const SimulationConfig& config) {
+  if (config.dispatch != TaskDispatch::automatic) return config.dispatch;
+  return config.candidates.objective == Objective::deadlock_aware && config.agvs <= kFleetDispatchUpTo
+             ? TaskDispatch::assignment
+             : TaskDispatch::first_come;
 }
 
 SimulationResult simulate(const Plant& plant, Controller& controller, const SimulationConfig& given,
@@ -76,6 +83,7 @@ SimulationResult simulate(const Plant& plant, Controller& controller, const Simu
   config.candidates.route_search = effective_route_search(config.candidates.route_search, config.agvs, plant.num_nodes());
   config.replan_every = effective_replan_every(config.replan_every, config.candidates, config.agvs, controller);
   config.task_swaps = effective_task_swaps(config);
+  config.dispatch = effective_dispatch(config);
   for (const BlockedWindow& w : person_windows(given.faults, plant, given.iterations * given.candidates.horizon,
                                                derive_seed(given.seed, seed_stream::people), 1.0 / given.speed_mps))
     config.faults.blocked.push_back(w);

@@ -35,11 +35,11 @@ struct SimulationConfig {
   std::optional<std::vector<Task>> tasks;  // empty = an endless list drawn from the seed
   std::filesystem::path dump_problems;     // empty = do not dump
   int deadlock_wait = 5;  // periods on a chain into a cycle or a parked AGV that make a deadlock
-  TaskDispatch dispatch = TaskDispatch::first_come;  // control/tasks.hpp
+  TaskDispatch dispatch = TaskDispatch::automatic;  // control/tasks.hpp; simulate() settles automatic
   int dispatch_lookahead = 4;  // assignment: open tasks in the window beyond one per AGV asking
   // AGVs on their way to their pick-ups exchange tasks when that shortens both ways in sum
-  // (control/task_swap.hpp). Unset (the default): on up to kTaskSwapsUpTo AGVs (a pass can look
-  // at every pair of them). Never under the paper's objective, whose tasks go first come as
+  // (control/task_swap.hpp). Unset (the default): on up to kFleetDispatchUpTo AGVs (a pass can
+  // look at every pair of them). Never under the paper's objective, whose tasks go first come as
   // drawn. simulate() settles it (effective_task_swaps), and the summary says which.
   std::optional<bool> task_swaps;
   // After the `iterations` measured periods, run up to this many more, until every deadlock
@@ -61,9 +61,13 @@ struct SimulationConfig {
   bool component_fallback = true;
 };
 
-// Fleets up to this many AGVs swap tasks unless told not to; above it only when asked.
-constexpr int kTaskSwapsUpTo = 2000;
+// The dispatch that sees the fleet, by default under the deadlock-aware objective for fleets up
+// to this many AGVs: tasks by assignment (TaskDispatch::automatic) and task swaps (task_swaps
+// unset). Above it, first come and no swaps unless asked for: the assignment needs every
+// pick-up's distance row and a swap pass can look at every pair of AGVs.
+constexpr int kFleetDispatchUpTo = 2000;
 bool effective_task_swaps(const SimulationConfig& config);
+TaskDispatch effective_dispatch(const SimulationConfig& config);
 
 struct DeadlockMark {
   int period = 0;

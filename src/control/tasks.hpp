@@ -24,7 +24,9 @@ std::vector<Task> load_tasks(const std::filesystem::path& path, const Plant& pla
 
 // How a free AGV gets its task: the next in the list (first come), or by a minimum-cost
 // assignment of the free AGVs to a window of open tasks (control/task_assignment.hpp).
-enum class TaskDispatch { first_come, assignment };
+// automatic: assignment under the deadlock-aware objective for fleets of up to
+// kFleetDispatchUpTo AGVs (control/simulator.hpp), first come otherwise (the paper's dispatch).
+enum class TaskDispatch { automatic, first_come, assignment };
 
 // The shared task list: the given one, or an endless one drawn task by task from the seed.
 class TaskSource {

@@ -182,7 +182,8 @@ def run(args):
     # The master control hands out tasks first come and never swaps them (a swap would cancel two
     # vehicles' orders), so simulate is run with the same dispatch.
     sim = subprocess.run([args.agvroute, "simulate", "--agvs", str(AGVS), "--iterations", str(PERIODS),
-                          "--solver", "greedy", "--seed", "1", "--task-swaps", "false"],
+                          "--solver", "greedy", "--seed", "1", "--task-swaps", "false",
+                          "--dispatch", "first-come"],
                          capture_output=True, text=True, check=True).stdout
     simulated = int([l for l in sim.splitlines() if "completed tasks" in l][0].split()[-1])
     report = {"mode": args.mode, "serve": summary, "check": {k: v for k, v in check.items() if k != "drop_ms"},

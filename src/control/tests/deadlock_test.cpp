@@ -254,6 +254,7 @@ TEST(DeadlockAware, OnAOneWayPlantTheDeadlockAwareProblemIsThePapers) {
   config.candidates.max_waits = 0;  // exact's timed routes (routing/wait_variants.hpp) are the aware problem's too
   config.replan_every = 0;          // and so is planning every step (the paper's problem plans once a period)
   config.task_swaps = false;        // and task swaps (the paper's tasks stay with whom they were handed to)
+  config.dispatch = TaskDispatch::first_come;  // and the assignment (the paper's tasks go first come)
   const SimulationResult aware = simulate(Plant::default_plant(), *exact, config);
   EXPECT_EQ(paper.positions, aware.positions);
   EXPECT_GT(paper.completed_tasks, 0);

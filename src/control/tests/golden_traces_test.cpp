@@ -21,7 +21,8 @@
 // them on one-way roads (greedy, exact and sa-onehot, all three), and where the congestion
 // prices left the arcs they cannot steer anyone off (control/policies/steerable_arcs.hpp:
 // sa-onehot on the two two-way plants), and where task swaps became the default (control/
-// task_swap.hpp: every controller on all three plants, PIBT too); a change of any AGV's position,
+// task_swap.hpp: every controller on all three plants, PIBT too), and then the assignment
+// dispatch (control/task_assignment.hpp: all again); a change of any AGV's position,
 // task or event in any step changes them. When a change of
 // behaviour is intended, rerun with AGVROUTE_PRINT_TRACE_HASHES=1 to print the new hashes, and
 // say why in the commit.
@@ -84,18 +85,18 @@ TEST_P(GoldenTraces, StepForStepAsRecorded) {
 
 INSTANTIATE_TEST_SUITE_P(Controllers, GoldenTraces,
                          ::testing::Values(
-                             Golden{"default", "greedy", 0xd47ee5ccde1763e6ull}  /* 431 tasks */,
-                             Golden{"default", "exact", 0xfe758cdb798c189dull}  /* 430 tasks */,
-                             Golden{"default", "sa-onehot", 0x4330f3a6488d3f74ull}  /* 428 tasks */,
-                             Golden{"default", "pibt", 0x984df21c7992b5deull}  /* 429 tasks */,
-                             Golden{"warehouse-two-way", "greedy", 0xb2aebef10c053213ull}  /* 301 tasks */,
-                             Golden{"warehouse-two-way", "exact", 0x932de6ebf843ad08ull}  /* 303 tasks */,
-                             Golden{"warehouse-two-way", "sa-onehot", 0x094a3184dbc98477ull}  /* 317 tasks */,
-                             Golden{"warehouse-two-way", "pibt", 0xa4672c7cd97d124dull}  /* 29 tasks */,
-                             Golden{"mixed", "greedy", 0xf909350176c77935ull}  /* 280 tasks */,
-                             Golden{"mixed", "exact", 0xae36ed72b5309a48ull}  /* 285 tasks */,
-                             Golden{"mixed", "sa-onehot", 0xf45fe0e2f3f31386ull}  /* 309 tasks */,
-                             Golden{"mixed", "pibt", 0x1d0b02620b18c930ull}  /* 5 tasks */),
+                             Golden{"default", "greedy", 0xa62347ff915ffeb0ull}  /* 471 tasks */,
+                             Golden{"default", "exact", 0xf68fe944593de6f0ull}  /* 475 tasks */,
+                             Golden{"default", "sa-onehot", 0x925f1cc0133efdc0ull}  /* 470 tasks */,
+                             Golden{"default", "pibt", 0xf64c4ebfdfa3c049ull}  /* 475 tasks */,
+                             Golden{"warehouse-two-way", "greedy", 0x84b1c9d251cf6537ull}  /* 308 tasks */,
+                             Golden{"warehouse-two-way", "exact", 0x3bc8372bb0736772ull}  /* 341 tasks */,
+                             Golden{"warehouse-two-way", "sa-onehot", 0xa2437075d664de8bull}  /* 332 tasks */,
+                             Golden{"warehouse-two-way", "pibt", 0x21587d010cfcdc1cull}  /* 42 tasks */,
+                             Golden{"mixed", "greedy", 0x343cdb1811783663ull}  /* 305 tasks */,
+                             Golden{"mixed", "exact", 0xc4fa9c75db945b2cull}  /* 318 tasks */,
+                             Golden{"mixed", "sa-onehot", 0x31ebe8ee128ac1d7ull}  /* 330 tasks */,
+                             Golden{"mixed", "pibt", 0x8582444e10c446d2ull}  /* 7 tasks */),
                          [](const auto& info) {
                            std::string name = std::string(info.param.plant) + "_" + info.param.solver;
                            for (char& c : name)

@@ -249,6 +249,7 @@ TEST(JamRescue, GetsALivelockedRunGoing) {
   config.seed = 3;
   config.traffic.congestion_price = 0;  // the livelock as found: with congestion prices it does not arise,
   config.task_swaps = false;            // nor with task swaps
+  config.dispatch = TaskDispatch::first_come;  // nor with the assignment
   SimulationConfig off = config;
   off.traffic.rescue_no_progress = 0;
   const auto [with, without] = greedy_with_and_without(plant, config, off);

@@ -70,6 +70,7 @@ TEST(TaskAssignment, AFreeTaskGoesToTheNearestAgvNotTheFirst) {
   config.iterations = 40;
   config.start_nodes = {plant.node(far).id, pickup};
   config.tasks = std::vector<Task>{{0, pickup, dropoff}};
+  config.dispatch = TaskDispatch::first_come;
   auto greedy = make_controller("greedy", {});
   auto first_holder = [](const SimulationResult& r) {
     for (const Event& e : r.events)
@@ -123,6 +124,37 @@ TEST(TaskAssignment, RunsReplayCleanAndDoEveryTaskOnce) {
         EXPECT_EQ(static_cast<int>(completed.size()), 60) << label;
       }
     }
+}
+
+}  // namespace
+}  // namespace agvroute
+
+namespace agvroute {
+namespace {
+
+// The default dispatch: the assignment under the deadlock-aware objective up to
+// kFleetDispatchUpTo AGVs, first come above and under the paper's objective (its tasks go first
+// come, as in the paper); a dispatch asked for is kept.
+TEST(TaskAssignment, TheDefaultSeesTheFleetUnderTheDeadlockAwareObjective) {
+  SimulationConfig config;
+  EXPECT_EQ(config.dispatch, TaskDispatch::automatic);
+  config.agvs = kFleetDispatchUpTo;
+  EXPECT_EQ(effective_dispatch(config), TaskDispatch::assignment);
+  config.agvs = kFleetDispatchUpTo + 1;
+  EXPECT_EQ(effective_dispatch(config), TaskDispatch::first_come);
+  config.agvs = 20;
+  config.candidates.objective = Objective::paper;
+  EXPECT_EQ(effective_dispatch(config), TaskDispatch::first_come);
+  config.dispatch = TaskDispatch::assignment;
+  EXPECT_EQ(effective_dispatch(config), TaskDispatch::assignment);
+  config.candidates.objective = Objective::deadlock_aware;
+  config.dispatch = TaskDispatch::first_come;
+  EXPECT_EQ(effective_dispatch(config), TaskDispatch::first_come);
+  // summary.json names the dispatch that ran.
+  config.dispatch = TaskDispatch::automatic;
+  config.iterations = 2;
+  auto greedy = make_controller("greedy", {});
+  EXPECT_EQ(summary_json(simulate(Plant::default_plant(), *greedy, config))["settings"]["dispatch"], "assignment");
 }
 
 }  // namespace

@@ -43,6 +43,7 @@ SimulationResult run(bool swaps) {
   config.iterations = 12;
   config.start_nodes = {1, 5};
   config.tasks = std::vector<Task>{{0, 6, 4}, {1, 0, 2}};
+  config.dispatch = TaskDispatch::first_come;  // the assignment would hand them out uncrossed
   config.task_swaps = swaps;
   auto controller = make_controller("exact", {});
   return simulate(lane(), *controller, config);
@@ -110,15 +111,15 @@ TEST(TaskSwap, ALoneAgvRunsAsWithoutSwaps) {
 namespace agvroute {
 namespace {
 
-// On by default up to kTaskSwapsUpTo AGVs (above, only when asked); the paper's objective
+// On by default up to kFleetDispatchUpTo AGVs (above, only when asked); the paper's objective
 // never swaps, whatever the flag: its tasks stay with the AGV they were handed to, as in the
 // paper, so its reproduction does not move.
 TEST(TaskSwap, OnByDefaultNeverUnderThePapersObjective) {
   SimulationConfig config;
   EXPECT_FALSE(config.task_swaps.has_value());
-  config.agvs = kTaskSwapsUpTo;
+  config.agvs = kFleetDispatchUpTo;
   EXPECT_TRUE(effective_task_swaps(config));
-  config.agvs = kTaskSwapsUpTo + 1;
+  config.agvs = kFleetDispatchUpTo + 1;
   EXPECT_FALSE(effective_task_swaps(config));
   config.task_swaps = true;
   EXPECT_TRUE(effective_task_swaps(config));
@@ -127,6 +128,7 @@ TEST(TaskSwap, OnByDefaultNeverUnderThePapersObjective) {
   config.iterations = 12;
   config.start_nodes = {1, 5};
   config.tasks = std::vector<Task>{{0, 6, 4}, {1, 0, 2}};
+  config.dispatch = TaskDispatch::first_come;  // the assignment would hand them out uncrossed
   auto controller = make_controller("exact", {});
   const SimulationResult aware = simulate(lane(), *controller, config);
   EXPECT_EQ(aware.task_swaps, 1);

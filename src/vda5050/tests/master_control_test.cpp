@@ -32,6 +32,7 @@ TEST(Vda5050MasterControl, DrivesAFleetWithoutCollisionsAndCompletesTasks) {
   sim.agvs = 10;
   sim.iterations = 150;
   sim.task_swaps = false;  // the master control hands tasks out first come and never swaps them
+  sim.dispatch = TaskDispatch::first_come;
   auto controller = make_controller("greedy", {});
   const SimulationResult reference = simulate(plant, *controller, sim);
   EXPECT_GT(r.master.completed_tasks, 0);
