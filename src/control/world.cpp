@@ -342,7 +342,7 @@ void World::arrive(int t) {
 // released and assigned again (so a swapped task is listed again in the trace's "tasks", which
 // lists the tasks in hand-out order); an AGV that stands on its new pick-up has it picked up at once.
 void World::swap_tasks(int t) {
-  std::vector<int> who;
+  std::vector<int> who, distance;  // distance: of each heading AGV to its pick-up
   std::vector<SwapCandidate> heading;
   swap_watch_.resize(size());
   for (int i = 0; i < size(); ++i) {
@@ -353,19 +353,18 @@ void World::swap_tasks(int t) {
       continue;
     }
     const int pickup = plant_.index_of(agv.task->pickup);
+    const int d = distances_.distance(agv.node, pickup);
     // Settled: the same pick-up as the last pass left it, and one arc closer to it since (an arc,
     // not a manual move).
-    const bool settled = watch.pickup == pickup && distances_.distance(agv.node, pickup) == watch.distance - 1 &&
-                         plant_.arc_between(watch.node, agv.node) >= 0;
+    const bool settled =
+        watch.pickup == pickup && d == watch.distance - 1 && plant_.arc_between(watch.node, agv.node) >= 0;
     who.push_back(i);
+    distance.push_back(d);
     heading.push_back({agv.node, pickup, settled});
   }
   const std::vector<std::pair<int, int>> swaps = uncrossing_swaps(heading, distances_);
-  for (std::size_t k = 0; k < who.size(); ++k) {
-    const AgvState& agv = fleet_[who[k]];
-    const int pickup = plant_.index_of(agv.task->pickup);
-    swap_watch_[who[k]] = {agv.node, pickup, distances_.distance(agv.node, pickup)};
-  }
+  for (std::size_t k = 0; k < who.size(); ++k)  // what this pass leaves, before its exchanges
+    swap_watch_[who[k]] = {heading[k].node, heading[k].pickup, distance[k]};
   for (const auto& [a, b] : swaps) {
     swap_watch_[who[a]].pickup = -1;  // exchanged: its pairs are looked at again next pass
     swap_watch_[who[b]].pickup = -1;
